@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import socket
 import subprocess
+import sys
 import time
 import urllib.request
 
@@ -26,7 +28,8 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="module")
 def endpoint(tmp_path_factory):
-    binary = shutil.which("oxigraph")
+    # the server comes with the test extra, beside this interpreter (a venv need not be on PATH)
+    binary = shutil.which("oxigraph", path=os.pathsep.join([os.path.dirname(sys.executable), os.environ.get("PATH", "")]))
     if binary is None:
         pytest.fail("the oxigraph server is not installed (pip install oxigraph)")
     port = _free_port()
