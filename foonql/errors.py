@@ -18,6 +18,7 @@ __all__ = [
     "StoreError",
     "MergeError",
     "QuerySyntaxError",
+    "TokenError",
     "CompileError",
     "ExecuteError",
     "RetrievalError",
@@ -115,6 +116,19 @@ class MergeError(StoreError):
 
 class QuerySyntaxError(_TextError, ValueError):
     """FoonQL text that does not follow the grammar."""
+
+
+class TokenError(FoonqlError, ValueError):
+    """One FoonQL token that cannot be read (a string not closed, a bad escape).
+
+    ``offset`` is where in the token; the grammar turns it into a
+    :class:`QuerySyntaxError` at that place of the text.
+    """
+
+    def __init__(self, message: str, offset: int = 0):
+        self.message = message
+        self.offset = offset
+        super().__init__(message)
 
 
 class CompileError(_TextError):

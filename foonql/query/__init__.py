@@ -7,7 +7,7 @@ is in ``docs/grammar.md``.
 """
 
 from foonql.query import ast
-from foonql.query.grammar import quote_string
+from foonql.query.tokens import quote_string
 from foonql.query.parse import parse_query
 from foonql.query.session import Session
 

@@ -8,7 +8,8 @@ looked up here, and nothing refers to :mod:`foonql.model`.
 Every node carries the :class:`~foonql.errors.Span` of the text it came from,
 so that later stages can point at it. Spans take no part in equality: two
 nodes are equal when they say the same thing, wherever they were written.
-The grammar is in ``docs/grammar.md``.
+The grammar is in ``docs/grammar.md``; the words it uses (strategies,
+measures, formats, fields) are listed in :mod:`foonql.query.tokens`.
 
 >>> from foonql.errors import Span
 >>> here = Span(0, 0, 1, 1)
@@ -22,19 +23,21 @@ from dataclasses import dataclass, field
 from typing import TypeAlias
 
 from foonql.errors import Span
+from foonql.query.tokens import (
+    CENTRALITY_MEASURES,
+    COMPARISONS,
+    EXPORT_FORMATS,
+    LABEL_FIELDS,
+    LABEL_KINDS,
+    MAKE_STRATEGIES,
+    MATCH_OPERATORS,
+    MEASURES,
+    SIDES,
+    UNIT_FIELDS,
+)
 
 __all__ = [
     "DEFAULT_KITCHEN",
-    "STRATEGIES",
-    "CENTRALITY_MEASURES",
-    "EXPORT_FORMATS",
-    "LABEL_KINDS",
-    "UNIT_FIELDS",
-    "LABEL_FIELDS",
-    "MATCH_OPERATORS",
-    "SIDES",
-    "MEASURES",
-    "COMPARISONS",
     "Node",
     "StateLiteral",
     "ObjectLiteral",
@@ -85,37 +88,6 @@ __all__ = [
 
 DEFAULT_KITCHEN = "kitchen"
 """The name of the knowledge base's default kitchen (its input-only object nodes)."""
-
-STRATEGIES = ("paper", "optimal")
-"""Retrieval strategies of ``MAKE ... USING``."""
-
-CENTRALITY_MEASURES = ("degree", "eigenvector", "katz")
-"""Measures of ``CENTRALITY``."""
-
-EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json")
-"""Formats of ``EXPORT``."""
-
-LABEL_KINDS = ("objects", "motions", "states")
-"""What ``SHOW`` and ``FREQUENCY OF`` list besides units."""
-
-UNIT_FIELDS = ("motion", "state", "source")
-"""Text fields a ``SHOW UNITS`` condition compares."""
-
-LABEL_FIELDS = ("label",)
-"""Text fields a ``SHOW OBJECTS|MOTIONS|STATES`` condition compares."""
-
-MATCH_OPERATORS = ("=", "like")
-"""How a field is compared: equal, or an SQL ``LIKE`` pattern (``%`` any run, ``_`` one)."""
-
-SIDES = ("input", "output")
-"""The sides of a unit that ``HAS`` looks at."""
-
-MEASURES = ("steps", "count", "cost")
-"""What an ``ASSERT`` can compare: task-tree steps or cost, or rows returned."""
-
-COMPARISONS = ("=", "!=", "<", "<=", ">", ">=")
-"""The comparison operators of ``ASSERT``."""
-
 
 @dataclass(frozen=True, slots=True)
 class Node:
@@ -228,7 +200,7 @@ Costs: TypeAlias = CostLiteral | CostFile | CostsBySuccessRate | CostRef
 
 @dataclass(frozen=True, slots=True)
 class FieldTest(Node):
-    """``field = "value"`` or ``field LIKE "pattern"``; ``operator``: :data:`MATCH_OPERATORS`."""
+    """``field = "value"`` or ``field LIKE "pattern"``; ``operator``: :data:`~foonql.query.tokens.MATCH_OPERATORS`."""
 
     field: str
     operator: str
@@ -237,7 +209,7 @@ class FieldTest(Node):
 
 @dataclass(frozen=True, slots=True)
 class HasTest(Node):
-    """``input HAS object`` or ``output HAS object``; ``side`` is one of :data:`SIDES`."""
+    """``input HAS object`` or ``output HAS object``; ``side`` is one of :data:`~foonql.query.tokens.SIDES`."""
 
     side: str
     item: ObjectLiteral
@@ -350,14 +322,14 @@ class Analysis(Node):
 
 @dataclass(frozen=True, slots=True)
 class Centrality(Analysis):
-    """``CENTRALITY measure OF objects ...options ;``; ``measure``: :data:`CENTRALITY_MEASURES`."""
+    """``CENTRALITY measure OF objects ...options ;``; ``measure``: :data:`~foonql.query.tokens.CENTRALITY_MEASURES`."""
 
     measure: str
 
 
 @dataclass(frozen=True, slots=True)
 class Frequency(Analysis):
-    """``FREQUENCY OF motions|objects|states ...options ;``; ``kind`` from :data:`LABEL_KINDS`."""
+    """``FREQUENCY OF motions|objects|states ...options ;``; ``kind`` from :data:`~foonql.query.tokens.LABEL_KINDS`."""
 
     kind: str
 
@@ -372,7 +344,7 @@ class Projection(Node):
 
 @dataclass(frozen=True, slots=True)
 class Export(Node):
-    """``EXPORT format TO "file" ;``; ``format`` from :data:`EXPORT_FORMATS`."""
+    """``EXPORT format TO "file" ;``; ``format`` from :data:`~foonql.query.tokens.EXPORT_FORMATS`."""
 
     format: str
     path: str
@@ -432,7 +404,7 @@ class AssertFound(Node):
 
 @dataclass(frozen=True, slots=True)
 class AssertMeasure(Node):
-    """``ASSERT STEPS|COUNT|COST op number ;``; from :data:`MEASURES` and :data:`COMPARISONS`."""
+    """``ASSERT STEPS|COUNT|COST op number ;``; from :data:`~foonql.query.tokens.MEASURES` and :data:`~foonql.query.tokens.COMPARISONS`."""
 
     measure: str
     operator: str

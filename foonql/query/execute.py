@@ -37,7 +37,7 @@ from foonql.model import FunctionalUnit, ObjectNode, normalize_label
 from foonql.motion import default_library, generate_motion, write_csv
 from foonql.motion.plot import plot_generation
 from foonql.query import ast, plan
-from foonql.query.grammar import quote_string
+from foonql.query.tokens import quote_string
 from foonql.query.render import object_literal
 from foonql.query import results as r
 from foonql.query.resolve import Vocabulary, matches

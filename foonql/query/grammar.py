@@ -5,9 +5,16 @@ Every statement, and every construct inside one, is committed to once its
 first token has matched (pyparsing's ``-`` operator), so an error is reported
 where it happens and names what was expected there. Element names (set with
 ``set_name``) are written for those messages: keywords and punctuation in
-backticks, everything else as a phrase ("a state"). The grammar raises
-pyparsing exceptions; :func:`foonql.query.parse.parse_query` turns them into
+backticks, everything else as a phrase ("a state"). The terminals are the
+token patterns of :mod:`foonql.query.tokens`, the lexer every reader of
+FoonQL shares. The grammar raises pyparsing exceptions;
+:func:`foonql.query.parse.parse_query` turns them into
 :class:`~foonql.errors.QuerySyntaxError`.
+
+Nothing here overrides pyparsing: a syntax node is built by the parse action
+of a ``pp.Located`` element (which gives the span), and
+:data:`STATEMENT_RULES` maps each statement's first word to its rule, for
+:func:`~foonql.query.parse.parse_query` to pick without trying the others.
 
 The elements can be used on their own, for instance in tests:
 
@@ -15,11 +22,13 @@ The elements can be used on their own, for instance in tests:
 >>> literal = object_literal.parse_string(text, parse_all=True)[0]
 >>> literal.label, literal.states[0].ingredients, literal.states[1].related
 ('sandwich', ('peanut butter', 'jelly'), 'plate')
+
+Inside an object's parentheses, braces and brackets, a label may be several
+bare words: ``"saran wrap" (over tray, on [cutting board])``.
 """
 
 from __future__ import annotations
 
-import json
 import re
 from bisect import bisect_right
 from collections.abc import Callable, Iterator
@@ -29,16 +38,18 @@ from functools import lru_cache
 
 import pyparsing as pp
 
-from foonql.errors import Span
-from foonql.query import ast
+from foonql.errors import Span, TokenError
+from foonql.query import ast, tokens
+from foonql.query.tokens import CLOSED_STRING as _CLOSED_STRING
+from foonql.query.tokens import KEYWORDS, STATEMENT_KEYWORDS, quote_string
 
 __all__ = [
     "KEYWORDS",
     "STATEMENT_KEYWORDS",
     "STATEMENT",
+    "STATEMENT_RULES",
     "quote_string",
     "source_name",
-    "blank_comments",
     "string_literal",
     "object_literal",
     "goal",
@@ -49,17 +60,32 @@ __all__ = [
 
 # --- spans ----------------------------------------------------------------------
 
-_SOURCE: ContextVar[str] = ContextVar("foonql_query_source", default="<string>")
+_SOURCE: ContextVar[tuple[str, str | None]] = ContextVar("foonql_query_source", default=("<string>", None))
+_OFFSET: ContextVar[int] = ContextVar("foonql_query_offset", default=0)
 
 
 @contextmanager
-def source_name(source: str) -> Iterator[None]:
-    """Within this block, the spans the grammar builds name ``source`` as their text."""
-    token = _SOURCE.set(source)
+def source_name(source: str, text: str | None = None) -> Iterator[None]:
+    """Within this block, the spans the grammar builds name ``source`` as their text.
+
+    With ``text`` (the whole script), a statement parsed on its own within
+    :func:`offset` gets spans in ``text``.
+    """
+    token = _SOURCE.set((source, text))
     try:
         yield
     finally:
         _SOURCE.reset(token)
+
+
+@contextmanager
+def offset(start: int) -> Iterator[None]:
+    """Within this block, the text parsed starts at ``start`` of the text of :func:`source_name`."""
+    token = _OFFSET.set(start)
+    try:
+        yield
+    finally:
+        _OFFSET.reset(token)
 
 
 @lru_cache(maxsize=8)
@@ -68,9 +94,13 @@ def _line_starts(text: str) -> tuple[int, ...]:
 
 
 def _span(text: str, start: int, end: int) -> Span:
+    source, whole = _SOURCE.get()
+    if whole is not None:
+        shift = _OFFSET.get()
+        text, start, end = whole, start + shift, end + shift
     starts = _line_starts(text)
     line = bisect_right(starts, start)
-    return Span(start, end, line, start - starts[line - 1] + 1, _SOURCE.get())
+    return Span(start, end, line, start - starts[line - 1] + 1, source)
 
 
 def _joined(first: ast.Node, last: ast.Node) -> Span:
@@ -79,42 +109,20 @@ def _joined(first: ast.Node, last: ast.Node) -> Span:
                 first.span.source)
 
 
-class _Node(pp.ParseElementEnhance):
+def _Node(expr: pp.ParserElement,  # noqa: N802 (read as the element it builds)
+          build: Callable[[pp.ParseResults, Span], ast.Node]) -> pp.ParserElement:
     """Match ``expr``, then build one syntax node from its tokens and the span it covers."""
-
-    def __init__(self, expr: pp.ParserElement,
-                 build: Callable[[pp.ParseResults, Span], ast.Node]) -> None:
-        super().__init__(expr)
-        self.build = build
-        self.saveAsList = False  # one node, not the list of tokens ``expr`` may give
-
-    def parseImpl(self, instring, loc, do_actions=True):  # noqa: N802 (pyparsing's hook)
-        end, tokens = super().parseImpl(instring, loc, do_actions)
-        if not do_actions:
-            return end, tokens
-        return end, [self.build(tokens, _span(instring, loc, end))]
+    def action(text: str, loc: int, located: pp.ParseResults) -> ast.Node:
+        if len(located) == 1:  # a named Located gives its match as one group
+            located = located[0]
+        start, value, end = located
+        return build(value, _span(text, start, end))
+    return pp.Located(expr).set_parse_action(action)
 
 
-class _ByFirstWord(pp.MatchFirst):
-    """The alternative that the first word names, without trying the others in turn.
-
-    ``alternatives`` maps an upper-case word to the element that starts with it.
-    """
-
-    def __init__(self, alternatives: dict[str, pp.ParserElement]) -> None:
-        super().__init__(list(alternatives.values()))
-        self.alternatives = alternatives
-
-    def parseImpl(self, instring, loc, do_actions=True):  # noqa: N802 (pyparsing's hook)
-        start = self.preParse(instring, loc)  # a MatchFirst leaves that to its alternatives
-        word = _FIRST_WORD.match(instring, start)
-        alternative = word and self.alternatives.get(word[0].upper())
-        if alternative is None:
-            raise pp.ParseException(instring, start, self.errmsg, self)
-        return alternative._parse(instring, start, do_actions)
-
-
-_FIRST_WORD = re.compile(r"[A-Za-z]+")
+def _single(tokens: pp.ParseResults) -> ast.Node:
+    """The one node an alternative of nodes matched (so that a results name holds the node itself)."""
+    return tokens[0]
 
 
 def _either(names: list[str]) -> str:
@@ -124,28 +132,10 @@ def _either(names: list[str]) -> str:
 
 # --- keywords and punctuation ------------------------------------------------------
 
-STATEMENT_KEYWORDS = (
-    "LOAD", "KITCHEN", "COSTS", "MAKE", "SIMULATE", "SHOW", "CENTRALITY", "FREQUENCY",
-    "PROJECTION", "EXPORT", "STATS", "SPARQL", "GENERATE", "ASSERT",
-)
-"""The words a statement starts with."""
-
 STATEMENT = "a statement"
 """What the grammar expects where a statement may start (the name of that element)."""
 
-_CLAUSE_WORDS = (
-    "AT", "AVOIDS", "BOTTOM", "BY", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
-    "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PLOT", "RATE", "SEED",
-    "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE",
-)
-_LOGIC_WORDS = ("and", "or")
-_LIKE = ast.MATCH_OPERATORS[1]
-_VALUE_WORDS = (ast.STRATEGIES + ast.CENTRALITY_MEASURES + ast.EXPORT_FORMATS + ast.LABEL_KINDS
-                + ast.UNIT_FIELDS + ast.LABEL_FIELDS + ast.SIDES + ast.MEASURES + _LOGIC_WORDS
-                + (_LIKE,))
-
-KEYWORDS = frozenset(STATEMENT_KEYWORDS + _CLAUSE_WORDS + tuple(w.upper() for w in _VALUE_WORDS))
-"""Every reserved word of FoonQL, upper-case; none can name a kitchen."""
+_LIKE = tokens.MATCH_OPERATORS[1]
 
 
 def _keywords(words: tuple[str, ...]) -> tuple[pp.CaselessKeyword, ...]:
@@ -160,7 +150,7 @@ def _keywords(words: tuple[str, ...]) -> tuple[pp.CaselessKeyword, ...]:
 (
     AT, AVOIDS, BOTTOM, BY, FOUND, FRAMES, FROM, GIVEN, HAS, LAMBDA, LEVEL, LIMIT, MOTION,
     NOT, OBJECT, OBJECTS, OF, PLOT, RATE, SEED, SUCCESS, TO, TOP, UNITS, USES, USING, WHERE,
-) = _keywords(_CLAUSE_WORDS)
+) = _keywords(tokens.CLAUSE_KEYWORDS)
 
 
 def _choice(words: tuple[str, ...]) -> pp.ParserElement:
@@ -184,54 +174,31 @@ LPAR, LBRACE, LBRACK, COMMA, SEMI, EQUALS = (
 
 # --- lexical rules ------------------------------------------------------------------
 
-_CLOSED_STRING = r'"(?:[^"\\\n\r]|\\.)*"'
-_RAW_STRING = r'"""(?:.|\n)*?"""'
-
-# comment ::= "--" [^#x0A]*
-_COMMENTS_AND_STRINGS = re.compile(rf"{_RAW_STRING}|{_CLOSED_STRING}|--[^\n]*")
-
-
-def blank_comments(text: str) -> str:
-    """``text`` with each comment replaced by as many spaces: same offsets, same lines.
-
-    Comments are blanked before parsing rather than skipped with pyparsing's
-    ``ignore()``, which tries the comment before every token and made parsing
-    three times slower.
-
-    >>> blank_comments('STATS ; -- "counts"\\nLOAD "a--b" ;')
-    'STATS ;            \\nLOAD "a--b" ;'
-    """
-    if "--" not in text:
-        return text
-    return _COMMENTS_AND_STRINGS.sub(
-        lambda match: " " * len(match[0]) if match[0].startswith("--") else match[0], text)
+# comment ::= "--" [^#x0A]*   (blanked before parsing: tokens.blank_comments)
 
 
 def _string_value(text: str, loc: int, raw: str) -> str:
     """Decode the string literal ``raw`` found at ``loc``: its JSON escapes, or why not."""
-    if len(raw) == 1:
-        raise pp.ParseFatalException(
-            text, loc, 'unclosed string: a string ends with `"` on its line')
-    if "\\" not in raw:
+    if len(raw) > 1 and "\\" not in raw:
         return raw[1:-1]
     try:
-        return json.loads(raw, strict=False)
-    except json.JSONDecodeError as error:
-        start = error.pos - 1 if error.msg.startswith("Invalid \\u") else error.pos
-        bad = raw[start:start + (6 if raw[start + 1] == "u" else 2)]
-        raise pp.ParseFatalException(text, loc + start, f"invalid escape `{bad}` in a string")
+        return tokens.decode_string(raw)
+    except TokenError as error:
+        raise pp.ParseFatalException(text, loc + error.offset, error.message) from None
 
 
 # string ::= '"' ( [^"\#x0A#x0D] | escape )* '"'
 # (a lone '"' is matched too, to say that the string is not closed)
-_STRING = f'{_CLOSED_STRING}|"'
+_STRING = tokens.STRING
 string_literal = pp.Regex(_STRING).set_name("a string")
 string_literal.set_parse_action(lambda text, loc, tokens: _string_value(text, loc, tokens[0]))
 
 
 def _item_value(text: str, loc: int, raw: str) -> str:
-    """A bare word as it is, a string literal decoded."""
-    return _string_value(text, loc, raw) if raw[0] == '"' else raw
+    """Bare words as they are (runs of spaces as one), a string literal decoded."""
+    if raw[0] == '"':
+        return _string_value(text, loc, raw)
+    return raw if "  " not in raw and "\t" not in raw else " ".join(raw.split())
 
 
 def _raw_string_value(text: str, loc: int, tokens: pp.ParseResults) -> str:
@@ -242,7 +209,7 @@ def _raw_string_value(text: str, loc: int, tokens: pp.ParseResults) -> str:
 
 
 # raw_string ::= '"""' .* '"""'
-raw_string = pp.Regex(f'{_RAW_STRING}|"""').set_name('a raw string `"""...."""`')
+raw_string = pp.Regex(f'{tokens.RAW_STRING}|"""').set_name('a raw string `"""...."""`')
 raw_string.set_parse_action(_raw_string_value)
 
 
@@ -272,18 +239,17 @@ def _reference(node_class: type[ast.KitchenRef] | type[ast.CostRef], what: str,
 
 
 # name ::= [A-Za-z_] [A-Za-z0-9_]*
-name = pp.Regex(r"[A-Za-z_][A-Za-z0-9_]*(?!\w)").set_name("a name")
+name = pp.Regex(tokens.NAME).set_name("a name")
 
 # word ::= [\w] [\w'-]*
-_WORD = r"\w[\w'-]*"
-word = pp.Regex(_WORD).set_name("a word")
+word = pp.Regex(tokens.WORD).set_name("a word")
 
 # integer ::= [0-9]+
-integer = pp.Regex(r"[0-9]+(?![\w.])").set_name("a whole number")
+integer = pp.Regex(tokens.INTEGER).set_name("a whole number")
 integer.set_parse_action(lambda tokens: int(tokens[0]))
 
 # number ::= [+-]? ( [0-9]+ ( "." [0-9]* )? | "." [0-9]+ ) ( [eE] [+-]? [0-9]+ )?
-number = pp.Regex(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?(?![\w.])")
+number = pp.Regex(tokens.NUMBER)
 number.set_name("a number")
 number.set_parse_action(lambda tokens: float(tokens[0]) if re.search("[.eE]", tokens[0])
                         else int(tokens[0]))
@@ -305,8 +271,10 @@ def _named(token: pp.ParserElement, description: str) -> pp.ParserElement:
 
 # --- FOON object notation ------------------------------------------------------------
 
-# item ::= string | word
-_item = pp.Regex(f"{_STRING}|{_WORD}").set_name("a string or a word")
+# item ::= string | word ( " " word )*
+# (inside parentheses, braces and brackets a label may be several bare words)
+_BARE = tokens.BARE_WORDS
+_item = pp.Regex(f"{_STRING}|{_BARE}").set_name("a string or words")
 _item.set_parse_action(lambda text, loc, tokens: _item_value(text, loc, tokens[0]))
 
 # state ::= item ( "{" item ( "," item )* "}" | "[" item "]" )?
@@ -344,7 +312,7 @@ def _goal(tokens: pp.ParseResults, span: Span) -> ast.Goal:
 # the rules, for object literals and kitchen sets that are well formed. What it does not
 # take whole (it refuses a "(" or "{" it could not read) goes to the rules, which say
 # what is wrong. tests/query/test_grammar.py checks that both give the same nodes.
-_ITEM = f"(?:{_CLOSED_STRING}|{_WORD})"
+_ITEM = f"(?:{_CLOSED_STRING}|{_BARE})"
 _ITEM_RE = re.compile(_ITEM)
 _SEPARATOR = re.compile(r"\s*[,({]\s*")
 
@@ -408,13 +376,13 @@ def _fast_action(as_goal: bool) -> Callable[[str, int, pp.ParseResults], ast.Goa
 _object_by_rules = _Node(_object_body(), _object).set_name("an object (a label in quotes)")
 object_literal = (
     _fast_object.copy().set_parse_action(_fast_action(as_goal=False)) | _object_by_rules
-).set_name("an object (a label in quotes)")
+).set_name("an object (a label in quotes)").set_parse_action(_single)
 
 # goal ::= object        /* a string alone is a phrase, with states an object */
 goal = (
     _fast_object.copy().set_parse_action(_fast_action(as_goal=True))
     | _Node(_object_body(), _goal)
-).set_name("a goal (a phrase or an object, in quotes)")
+).set_name("a goal (a phrase or an object, in quotes)").set_parse_action(_single)
 
 # --- kitchens ------------------------------------------------------------------------
 
@@ -440,10 +408,10 @@ _kitchen_set_by_rules = _braced(object_literal, "objects", "an object", ast.Kitc
     "a kitchen set")
 kitchen_set = (
     _fast_kitchen_set.set_parse_action(_fast_kitchen_literal) | _kitchen_set_by_rules
-).set_name("a kitchen set")
+).set_name("a kitchen set").set_parse_action(_single)
 
 _A_KITCHEN = "a kitchen (a name or `{`)"
-kitchen_expr = pp.Forward().set_name(_A_KITCHEN)
+kitchen_expr = pp.Forward().set_name(_A_KITCHEN).set_parse_action(_single)
 # kitchen_term ::= name | "KITCHEN" | kitchen_set | "(" kitchen_expr ")"
 # (the name takes ``kitchen`` too: the default kitchen, KitchenRef("kitchen"))
 kitchen_term = (
@@ -451,7 +419,7 @@ kitchen_term = (
     | kitchen_set
     | _Node(LPAR - kitchen_expr("inner") - _punctuation(")", "`+`, `-` or `)`"),
             lambda t, span: t["inner"])
-).set_name(_A_KITCHEN)
+).set_name(_A_KITCHEN).set_parse_action(_single)
 
 
 def _fold_kitchens(tokens: pp.ParseResults, _span: Span) -> ast.KitchenExpr:
@@ -485,7 +453,7 @@ cost_table = _braced(cost_entry, "costs", "a motion type", ast.CostLiteral).set_
 cost_expr = (
     _Node(BY - SUCCESS - RATE, lambda t, span: ast.CostsBySuccessRate(span=span))
     | cost_table | name.copy().set_parse_action(_reference(ast.CostRef, "a cost table"))
-).set_name("a cost table (`{`, `BY SUCCESS RATE` or a name)")
+).set_name("a cost table (`{`, `BY SUCCESS RATE` or a name)").set_parse_action(_single)
 _cost_file = _Node(FROM - string_literal("path"), lambda t, span: ast.CostFile(t["path"], span=span))
 cost_table_name = name.copy().set_parse_action(_new_name("a cost table")).set_name(
     "a cost table name")
@@ -511,11 +479,11 @@ def _clause(keywords: pp.ParserElement, value: pp.ParserElement, label: str) -> 
 
 
 # using ::= "USING" ( "PAPER" | "OPTIMAL" )
-strategy = _choice(ast.STRATEGIES)
+strategy = _choice(tokens.MAKE_STRATEGIES)
 using = _clause(USING, strategy("strategy"), "`USING`")
 # costs ::= "COSTS" ( cost_expr | "FROM" string )
 costs = _clause(COSTS, (cost_expr | _cost_file).set_name(
-    "a cost table (`{`, `FROM`, `BY SUCCESS RATE` or a name)")("costs"), "`COSTS`")
+    "a cost table (`{`, `FROM`, `BY SUCCESS RATE` or a name)").set_parse_action(_single)("costs"), "`COSTS`")
 # at_level ::= "AT" "LEVEL" level
 at_level = _clause(AT - LEVEL, level("level"), "`AT LEVEL`")
 # seed ::= "SEED" integer
@@ -556,13 +524,13 @@ def _fold_condition(tokens: pp.ParseResults, _span: Span) -> ast.Condition:
     return _grouped(ast.Or, [_grouped(ast.And, operands) for operands in conjunctions])
 
 
-_LOGIC = _choice(_LOGIC_WORDS)
+_LOGIC = _choice(tokens.LOGIC_WORDS)
 
 
 def _condition(test: pp.ParserElement, description: str) -> pp.ParserElement:
     """condition<T>: ``test`` combined with NOT, AND, OR and parentheses."""
-    condition = pp.Forward().set_name(description)
-    negation = pp.Forward().set_name(description)
+    condition = pp.Forward().set_name(description).set_parse_action(_single)
+    negation = pp.Forward().set_name(description).set_parse_action(_single)
     # negation<T> ::= "NOT" negation<T> | "(" condition<T> ")" | T
     negation <<= (
         test
@@ -595,14 +563,14 @@ def _field_test(fields: tuple[str, ...]) -> pp.ParserElement:
 # unit_test ::= ( "MOTION" | "STATE" | "SOURCE" ) match string
 #             | ( "INPUT" | "OUTPUT" ) "HAS" object
 _has_test = _Node(
-    _choice(ast.SIDES)("side") - HAS - object_literal("item"),
+    _choice(tokens.SIDES)("side") - HAS - object_literal("item"),
     lambda t, span: ast.HasTest(t["side"], t["item"], span=span),
 ).set_name("a test on `input` or `output`")
-unit_test = (_field_test(ast.UNIT_FIELDS) | _has_test).set_name("a unit test")
+unit_test = (_field_test(tokens.UNIT_FIELDS) | _has_test).set_name("a unit test")
 unit_condition = _condition(
     unit_test, "a condition (on `motion`, `state`, `source`, `input` or `output`)")
 # label_test ::= "LABEL" match string
-label_test = _field_test(ast.LABEL_FIELDS)
+label_test = _field_test(tokens.LABEL_FIELDS)
 label_condition = _condition(label_test, "a condition (on `label`)")
 
 # --- statements ------------------------------------------------------------------------
@@ -672,7 +640,7 @@ def _show(tokens: pp.ParseResults, span: Span) -> ast.Statement:
 
 
 # label_kind ::= "OBJECTS" | "MOTIONS" | "STATES"
-label_kind = _choice(ast.LABEL_KINDS)
+label_kind = _choice(tokens.LABEL_KINDS)
 # show ::= "SHOW" ( "UNITS" ( "WHERE" condition<unit_test> )?
 #                 | label_kind ( "WHERE" condition<label_test> )? ) limit? ";"
 show = _statement(
@@ -688,9 +656,9 @@ show = _statement(
 # analysis_options ::= at_level? top? bottom? plot?
 _analysis_options = (at_level, top, bottom, plot)
 # measure ::= "DEGREE" | "EIGENVECTOR" | "KATZ"
-measure = _choice(ast.CENTRALITY_MEASURES)
+measure = _choice(tokens.CENTRALITY_MEASURES)
 # format ::= "TURTLE" | "NTRIPLES" | "JSONLD" | "FOON" | "JSON"
-export_format = _choice(ast.EXPORT_FORMATS)
+export_format = _choice(tokens.EXPORT_FORMATS)
 
 
 def _analysis(node_class: type[ast.Analysis], subject: str) -> Callable[..., ast.Analysis]:
@@ -772,8 +740,8 @@ def _assert(tokens: pp.ParseResults, span: Span) -> ast.Check:
 
 
 # comparison ::= "=" | "!=" | "<" | "<=" | ">" | ">="
-comparison = pp.one_of(list(ast.COMPARISONS)).set_name(
-    _either([f"`{operator}`" for operator in ast.COMPARISONS]))
+comparison = pp.one_of(list(tokens.COMPARISONS)).set_name(
+    _either([f"`{operator}`" for operator in tokens.COMPARISONS]))
 _usage = (
     (MOTION - string_literal("motion")) | (OBJECT - object_literal("item"))
 ).set_name("`MOTION` or `OBJECT`")
@@ -783,7 +751,7 @@ _usage = (
 check = (
     (NOT("negated") - (FOUND | (USES - _usage)).set_name("`FOUND` or `USES`"))
     | FOUND
-    | (_choice(ast.MEASURES)("measure") - comparison("operator") - number("value"))
+    | (_choice(tokens.MEASURES)("measure") - comparison("operator") - number("value"))
     | (USES - _usage)
     | (AVOIDS("negated") - _usage)
 ).set_name("a check (`FOUND`, `STEPS`, `COUNT`, `COST`, `USES`, `AVOIDS` or `NOT`)")
@@ -792,28 +760,19 @@ assert_ = _statement(ASSERT - check - SEMI, _assert, "an ASSERT statement")
 
 # statement ::= load | kitchen | costs_def | make | simulate | show | centrality | frequency
 #             | projection | export | stats | sparql | generate | assert
-statement = _ByFirstWord(dict(zip(STATEMENT_KEYWORDS, (
+STATEMENT_RULES: dict[str, pp.ParserElement] = dict(zip(STATEMENT_KEYWORDS, (
     load, kitchen, costs_def, make, simulate, show, centrality, frequency, projection, export, stats,
     sparql, generate, assert_,
-)))).set_name(STATEMENT)
+)))
+"""The rule of each statement, by its first word (upper-case)."""
+for _rule in STATEMENT_RULES.values():
+    _rule.parse_with_tabs()
+del _rule
+
+statement = pp.MatchFirst(list(STATEMENT_RULES.values())).set_name(STATEMENT)
 
 # script ::= statement*
-# (gives the statements; comments must be blanked first, see blank_comments)
+# (comments must be blanked first, see tokens.blank_comments; parse_query splits the
+# script at the `;` that end statements and parses each by the rule its first word names)
 script = (pp.ZeroOrMore(statement) + pp.StringEnd().set_name(STATEMENT)).set_name("a script")
 script.parse_with_tabs()
-
-
-# Characters that str.splitlines() takes as line breaks although JSON leaves them raw.
-_LINE_SEPARATORS = str.maketrans({"\x85": "\\u0085", "\u2028": "\\u2028", "\u2029": "\\u2029"})
-
-
-def quote_string(text: str) -> str:
-    """Write ``text`` as a FoonQL string literal, which parses back to ``text``.
-
-    >>> print(quote_string('x" } ; DROP ALL ; #'))
-    "x\\" } ; DROP ALL ; #"
-    >>> string_literal.parse_string(quote_string('a\\nb "c"'))[0] == 'a\\nb "c"'
-    True
-    """
-    return json.dumps(text, ensure_ascii=False).translate(_LINE_SEPARATORS)
-

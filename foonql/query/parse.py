@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import difflib
 import re
-from dataclasses import dataclass
-
 import pyparsing as pp
 
 from foonql.errors import QuerySyntaxError, Span
 from foonql.query import ast, grammar
+from foonql.query.tokens import Token, blank_comments, statement_spans, tokenize
 
 __all__ = ["parse_query"]
 
@@ -55,45 +54,37 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
       STATS
            ^
     """
-    with grammar.source_name(source):
-        try:
-            statements = grammar.script.parse_string(grammar.blank_comments(text), parse_all=True)
-        except pp.ParseBaseException as error:
-            failure = (error.loc, error.msg)
-        else:
-            return ast.Script(tuple(statements), text=text,
-                              span=Span.at(text, 0, len(text), source))
+    blanked = blank_comments(text)
+    statements = []
+    failure = None
+    with grammar.source_name(source, text):
+        for start, end in statement_spans(blanked):
+            first = _FIRST_WORD.match(blanked, start)
+            rule = grammar.STATEMENT_RULES.get(first["word"].upper()) if first["word"] else None
+            if rule is None:
+                failure = (first.start("word"), _EXPECTED + grammar.STATEMENT)
+                break
+            try:
+                with grammar.offset(start):  # a rule ends at its `;`, which ends the part
+                    statements.extend(rule.parse_string(blanked[start:end]))
+            except pp.ParseBaseException as error:
+                failure = (start + error.loc, error.msg)
+                break
+    if failure is None:
+        return ast.Script(tuple(statements), text=text, span=Span.at(text, 0, len(text), source))
     raise _syntax_error(text, source, *failure)
+
+
+_FIRST_WORD = re.compile(r"\s*(?P<word>[A-Za-z]*)")
 
 
 # --- turning a failure into a message -------------------------------------------------
 
-_TOKEN = re.compile(r'''
-      (?P<comment>--[^\n]*)
-    | (?P<raw>"""(?:.|\n)*?(?:"""|\Z))
-    | (?P<string>"(?:[^"\\\n\r]|\\.)*"?)
-    | (?P<word>[+-]?\.?\w[\w.'-]*)
-    | (?P<mark><=|>=|!=|\S)
-''', re.VERBOSE)
 _OPENERS = {"(": ")", "{": "}", "[": "]"}
 _CLOSERS = {closer: opener for opener, closer in _OPENERS.items()}
 _LONGEST_QUOTE = 40
-_LABELS = ("string", "word")
+_LABELS = ("string", "word", "number")
 _EXPECTED = "Expected "
-
-
-@dataclass(frozen=True, slots=True)
-class _Token:
-    start: int
-    end: int
-    kind: str
-    text: str
-
-
-def _tokens(text: str) -> list[_Token]:
-    """The tokens of ``text``, comments left out, as far as a failed parse needs them."""
-    return [_Token(match.start(), match.end(), match.lastgroup, match.group())
-            for match in _TOKEN.finditer(text) if match.lastgroup != "comment"]
 
 
 def _shorten(quoted: str, limit: int = _LONGEST_QUOTE) -> str:
@@ -102,7 +93,7 @@ def _shorten(quoted: str, limit: int = _LONGEST_QUOTE) -> str:
     return quoted[:limit - 4].rstrip() + " ..." + ('"' if quoted.endswith('"') else "")
 
 
-def _opener_index(tokens: list[_Token], closer_index: int) -> int:
+def _opener_index(tokens: list[Token], closer_index: int) -> int:
     """The index of the bracket that the bracket at ``closer_index`` closes (itself if none)."""
     depth = 0
     for index in range(closer_index, -1, -1):
@@ -116,7 +107,7 @@ def _opener_index(tokens: list[_Token], closer_index: int) -> int:
     return closer_index
 
 
-def _context(text: str, tokens: list[_Token], index: int) -> str:
+def _context(text: str, tokens: list[Token], index: int) -> str:
     """What the token at ``index`` ends: itself, or a bracket with what it belongs to.
 
     An opening bracket comes with the token before it (``"tomato" (``); a
@@ -139,9 +130,9 @@ def _context(text: str, tokens: list[_Token], index: int) -> str:
     return _shorten(quoted)
 
 
-def _unclosed_bracket(tokens: list[_Token], before: int) -> _Token | None:
+def _unclosed_bracket(tokens: list[Token], before: int) -> Token | None:
     """The innermost bracket opened before ``tokens[before]``, not closed in its statement."""
-    stack: list[_Token] = []
+    stack: list[Token] = []
     for token in tokens[:before]:
         if token.text in _OPENERS:
             stack.append(token)
@@ -156,7 +147,7 @@ def _unclosed_bracket(tokens: list[_Token], before: int) -> _Token | None:
     return stack[-1]
 
 
-def _suggestion(found: _Token, expected: str) -> str | None:
+def _suggestion(found: Token, expected: str) -> str | None:
     """The keyword that ``found`` most likely misspells, among those ``expected`` names."""
     if found.kind != "word":
         return None
@@ -175,7 +166,7 @@ def _suggestion(found: _Token, expected: str) -> str | None:
 
 def _syntax_error(text: str, source: str, loc: int, message: str) -> QuerySyntaxError:
     """The error for a parse that failed at ``loc`` with pyparsing's ``message``."""
-    tokens = _tokens(text)
+    tokens = tokenize(text, comments=False)
     index = next((i for i, token in enumerate(tokens) if token.start >= loc), len(tokens))
     found = tokens[index] if index < len(tokens) else None
     previous = tokens[index - 1] if index > 0 else None

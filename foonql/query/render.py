@@ -27,7 +27,7 @@ from collections.abc import Iterable, Sequence
 
 from foonql.analysis import object_kind
 from foonql.model import FunctionalUnit, ObjectNode, State
-from foonql.query.grammar import quote_string
+from foonql.query.tokens import quote_string
 
 __all__ = ["object_json", "object_literal", "unit_json", "step_command", "number_text", "table_lines"]
 

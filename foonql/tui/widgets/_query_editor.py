@@ -10,12 +10,11 @@ from textual.message import Message
 from textual.widgets import TextArea
 from textual.widgets.text_area import Selection
 
-from foonql.query.grammar import KEYWORDS
+from foonql.query.tokens import is_keyword, tokenize
 
 __all__ = ["QueryEditor", "highlight_spans"]
 
-_TOKENS = re.compile(r'(?P<comment>--[^\n]*)|(?P<string>"""(?:.|\n)*?(?:"""|\Z)|"(?:[^"\\\n]|\\.)*"?)'
-                     r"|(?P<number>(?<![\w.])[0-9]+(?:\.[0-9]+)?(?![\w.]))|(?P<word>[A-Za-z_]\w*)")
+_STYLES = {"comment": "comment", "raw": "string", "string": "string", "number": "number"}
 
 
 def highlight_spans(text: str) -> list[tuple[int, int, int, str]]:
@@ -29,13 +28,11 @@ def highlight_spans(text: str) -> list[tuple[int, int, int, str]]:
     """
     starts = [0] + [match.end() for match in re.finditer("\n", text)]
     spans = []
-    for match in _TOKENS.finditer(text):
-        name = match.lastgroup
-        if name == "word":
-            if match.group().upper() not in KEYWORDS:
-                continue
-            name = "keyword"
-        start, end = match.span()
+    for token in tokenize(text):
+        name = "keyword" if token.kind == "word" and is_keyword(token.text) else _STYLES.get(token.kind)
+        if name is None:
+            continue
+        start, end = token.start, token.end
         row = bisect_right(starts, start) - 1
         while start < end:
             line_end = starts[row + 1] - 1 if row + 1 < len(starts) else len(text)
