@@ -6,7 +6,7 @@ Run from the repository root: ``python3 benchmarks/bench_query.py [--runs N]
 1. **Parse + compile** of a generated script of ``--statements`` statements
    over the embedded recipes (goals as phrases and object literals, kitchen
    expressions, SHOW conditions, analysis options, assertions), each run on a
-   fresh workspace, so the vocabulary of object nodes is built every time.
+   fresh session, so the vocabulary of object nodes is built every time.
    Compiling needs the kitchens the script defines, so KITCHEN statements are
    also executed; nothing else is. Target of issue 4: <= 0.5 s.
 2. **MAKE on the merged FOON-111** (``../shared/foon-111``, or under
@@ -32,10 +32,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._shared import FOON111  # noqa: E402
 from foonql import kb as knowledge  # noqa: E402
 from foonql.query import parse_query, quote_string  # noqa: E402
-from foonql.query.compile import compile_statement  # noqa: E402
-from foonql.query.execute import Workspace, execute  # noqa: E402
-from foonql.query.plan import KitchenOp  # noqa: E402
-from foonql.query.render import object_literal  # noqa: E402
+from foonql.query.compile import compile  # noqa: E402
+from foonql.query.execute import execute  # noqa: E402
+from foonql.query.render import render_object  # noqa: E402
 from foonql.query.session import Session  # noqa: E402
 
 COMPILE_TARGET = 0.5
@@ -43,6 +42,11 @@ MAKE_TARGET_MS = 5.0
 PHRASES = ("sandwich", "chopped tomato", "sliced tomatoes", "greek salad", "hot chocolate", "water",
            "cooked white rice", "pancakes", "lemonade", "scrambled eggs", "guacamole", "fried rice")
 MOTIONS = ("pour", "chop", "slice", "pick-and-place", "stir", "spread")
+
+
+def object_literal(node) -> str:
+    """An object node as a FoonQL literal with every label quoted (read by every version of the grammar)."""
+    return render_object(node, bare=False)
 
 
 def generate_script(kb: knowledge.KnowledgeBase, statements: int, seed: int = 0) -> str:
@@ -79,18 +83,18 @@ def generate_script(kb: knowledge.KnowledgeBase, statements: int, seed: int = 0)
 
 
 def compile_script(kb: knowledge.KnowledgeBase, text: str) -> tuple[float, float, int]:
-    """Parse and compile ``text`` on a fresh workspace: (parse seconds, compile seconds, statements)."""
-    workspace = Workspace(kb)
+    """Parse and compile ``text`` in a fresh session: (parse seconds, compile seconds, statements)."""
+    runtime = Session(kb).runtime
     start = time.perf_counter()
     script = parse_query(text, "generated.fql")
     parsed = time.perf_counter()
     first, *rest = script.statements
-    last = execute(compile_statement(first, workspace, text), workspace, text)
+    last = execute(compile(first, runtime.context(text)), runtime, text)
     for statement in rest:
-        op = compile_statement(statement, workspace, text)
-        if isinstance(op, KitchenOp):
-            execute(op, workspace, text)
-            workspace.last = last
+        op = compile(statement, runtime.context(text))
+        if op.kind == "kitchen":
+            execute(op, runtime, text)
+            runtime.bindings.last = last
     return parsed - start, time.perf_counter() - parsed, len(script.statements)
 
 
@@ -118,7 +122,7 @@ def bench_make(goal_count: int, seed: int) -> None:
     knowledge.load(kb, [FOON111], show_progress=False)
     loaded = time.perf_counter() - start
     start = time.perf_counter()
-    vocabulary = Session(kb).workspace.vocabulary()
+    vocabulary = Session(kb).runtime.views.vocabulary()
     read = time.perf_counter() - start
     goals = sorted((vocabulary.nodes[key] for key in vocabulary.goals), key=str)
     others = sorted((node for key, node in vocabulary.nodes.items()
@@ -129,7 +133,7 @@ def bench_make(goal_count: int, seed: int) -> None:
     for strategy in ("paper", "optimal"):
         session = Session(kb)  # a session per strategy: nothing cached from the other one
         start = time.perf_counter()
-        session.workspace.index(3)
+        session.runtime.views.index(3)
         session.run(f"MAKE {object_literal(goals[0])} GIVEN kitchen USING {strategy} ;")
         setup = time.perf_counter() - start
         walls, cpus, found = [], [], 0

@@ -80,11 +80,11 @@ def _compiler(kb):
         session = Session(kb)
         first, *rest = parse_query(text, "generated.fql").statements
         runtime = session.runtime
-        last = execute(compile(first, runtime.context(text)), runtime)
+        last = execute(compile(first, runtime.context(text)), runtime, text)
         for statement in rest:
             op = compile(statement, runtime.context(text))
-            if op.statement_kind == "kitchen":
-                execute(op, runtime)
+            if op.kind == "kitchen":
+                execute(op, runtime, text)
                 runtime.bindings.last = last
         return 1 + len(rest)
     return compile_all

@@ -10,6 +10,9 @@ Learning", IROS 2016, section "Analysis of FOON".
 """
 
 from foonql.analysis.centrality import (
+    DEFAULT_BOTTOM,
+    DEFAULT_LEVEL,
+    DEFAULT_TOP,
     DIRECTIONS,
     KATZ_FRACTION,
     MEASURES,
@@ -22,7 +25,7 @@ from foonql.analysis.centrality import (
 from foonql.analysis.classify import UTENSILS_FILE, UtensilRule, object_kind, read_utensil_rule, utensil_rule
 from foonql.analysis.drawing import MAX_UNITS, draw_units, layered_layout, select_units, unit_graph
 from foonql.analysis.frequency import COUNTS, FREQUENCY_KINDS, frequency
-from foonql.analysis.plots import KIND_COLOURS, plot_centrality, plot_frequency
+from foonql.analysis.plots import KIND_COLOURS, check_figure_path, plot_centrality, plot_frequency
 from foonql.analysis.projection import (
     adjacency_matrix,
     projection,
@@ -32,6 +35,9 @@ from foonql.analysis.projection import (
 )
 
 __all__ = [
+    "DEFAULT_BOTTOM",
+    "DEFAULT_LEVEL",
+    "DEFAULT_TOP",
     "COUNTS",
     "DIRECTIONS",
     "FREQUENCY_KINDS",
@@ -44,6 +50,7 @@ __all__ = [
     "UtensilRule",
     "adjacency_matrix",
     "centralities",
+    "check_figure_path",
     "centrality",
     "draw_units",
     "frequency",

@@ -45,6 +45,9 @@ from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = [
+    "DEFAULT_LEVEL",
+    "DEFAULT_TOP",
+    "DEFAULT_BOTTOM",
     "MEASURES",
     "DIRECTIONS",
     "KATZ_FRACTION",
@@ -58,6 +61,13 @@ __all__ = [
 MEASURES = ("degree", "eigenvector", "katz")
 DIRECTIONS = ("undirected", "in", "out")
 KATZ_FRACTION = 0.5
+
+DEFAULT_LEVEL = 1
+"""The hierarchy level analyses work at unless told (object types, as in the paper)."""
+DEFAULT_TOP = 10
+"""How many of the first rows an analysis gives unless told."""
+DEFAULT_BOTTOM = 0
+"""How many of the last rows a centrality gives unless told."""
 _DENSE_BELOW = 64
 _ZERO = 1e-12
 
@@ -224,8 +234,9 @@ def rank_rows(G: nx.DiGraph, scores: dict[str, float], measure: str,
     return rows
 
 
-def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = 1, top: int | None = 10,
-               bottom: int = 0, direction: str = "undirected") -> list[CentralityRow]:
+def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = DEFAULT_LEVEL,
+               top: int | None = DEFAULT_TOP, bottom: int = DEFAULT_BOTTOM,
+               direction: str = "undirected") -> list[CentralityRow]:
     """The most (and least) central objects of ``kb`` by ``measure`` at hierarchy ``level``.
 
     Computed on :func:`~foonql.analysis.projection.projection` (cached per

@@ -22,6 +22,7 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
+from foonql.analysis.centrality import DEFAULT_TOP
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -31,7 +32,7 @@ FREQUENCY_KINDS = ("motions", "objects", "states")
 COUNTS = ("units", "occurrences")
 
 
-def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
+def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = DEFAULT_TOP,
               count: str = "units") -> list[tuple[str, int]]:
     """The ``top`` most frequent motions, objects or states of ``kb``, most frequent first.
 

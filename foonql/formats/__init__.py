@@ -2,10 +2,13 @@
 
 Each format has networkx's four functions (``parse_*`` from text, ``read_*``
 from a path, ``generate_*`` to text, ``write_*`` to a path) and a
-``validate_*`` that reports every problem; :func:`read_subgraph` and
+``validate_*`` that reports every problem; kitchen files (object nodes) and
+cost files (motion type -> cost) have their readers too; :func:`read_subgraph` and
 :func:`check_foon` pick the format from a file's suffix.
 """
 
+from foonql.formats.costs import parse_cost_table, read_cost_table
+from foonql.formats.kitchen import generate_kitchen, parse_kitchen, read_kitchen, write_kitchen
 from foonql.formats._files import FOON_SUFFIXES, check_foon, iter_foon_files, read_subgraph
 from foonql.formats.foon_json import (
     generate_foon_json,
@@ -21,14 +24,20 @@ __all__ = [
     "check_foon",
     "generate_foon",
     "generate_foon_json",
+    "generate_kitchen",
     "iter_foon_files",
     "parse_foon",
     "parse_foon_json",
+    "parse_kitchen",
+    "parse_cost_table",
     "read_foon",
     "read_foon_json",
+    "read_kitchen",
+    "read_cost_table",
     "read_subgraph",
     "validate_foon",
     "validate_foon_json",
     "write_foon",
     "write_foon_json",
+    "write_kitchen",
 ]

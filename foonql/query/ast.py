@@ -23,18 +23,6 @@ from dataclasses import dataclass, field
 from typing import TypeAlias
 
 from foonql.errors import Span
-from foonql.query.tokens import (
-    CENTRALITY_MEASURES,
-    COMPARISONS,
-    EXPORT_FORMATS,
-    LABEL_FIELDS,
-    LABEL_KINDS,
-    MAKE_STRATEGIES,
-    MATCH_OPERATORS,
-    MEASURES,
-    SIDES,
-    UNIT_FIELDS,
-)
 
 __all__ = [
     "DEFAULT_KITCHEN",

@@ -52,6 +52,7 @@ __all__ = [
     "source_name",
     "string_literal",
     "object_literal",
+    "state_list",
     "goal",
     "kitchen_expr",
     "statement",
@@ -383,6 +384,10 @@ goal = (
     _fast_object.copy().set_parse_action(_fast_action(as_goal=True))
     | _Node(_object_body(), _goal)
 ).set_name("a goal (a phrase or an object, in quotes)").set_parse_action(_single)
+
+# states ::= ( state ( "," state )* )?   (an object's states without the parentheses)
+state_list = pp.Opt(_comma_list(state("states*"))).set_name("states")
+state_list.parse_with_tabs()
 
 # --- kitchens ------------------------------------------------------------------------
 

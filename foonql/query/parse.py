@@ -19,7 +19,7 @@ from foonql.errors import QuerySyntaxError, Span
 from foonql.query import ast, grammar
 from foonql.query.tokens import Token, blank_comments, statement_spans, tokenize
 
-__all__ = ["parse_query"]
+__all__ = ["parse_query", "parse_object", "parse_states"]
 
 
 def parse_query(text: str, source: str = "<string>") -> ast.Script:
@@ -76,6 +76,34 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
 
 
 _FIRST_WORD = re.compile(r"\s*(?P<word>[A-Za-z]*)")
+
+
+def _parse_one(element: pp.ParserElement, text: str, source: str) -> list:
+    blanked = blank_comments(text)
+    with grammar.source_name(source, text):
+        try:
+            return list(element.parse_string(blanked, parse_all=True))
+        except pp.ParseBaseException as error:
+            failure = (error.loc, error.msg)
+    raise _syntax_error(text, source, *failure)
+
+
+def parse_object(text: str, source: str = "<string>") -> ast.ObjectLiteral:
+    """Parse one object literal, ``"tomato" (chopped, on [cutting board])``.
+
+    >>> parse_object('"saran wrap" (over tray)').states[0].label
+    'over tray'
+    """
+    return _parse_one(grammar.object_literal, text, source)[0]
+
+
+def parse_states(text: str, source: str = "<string>") -> tuple[ast.StateLiteral, ...]:
+    """Parse the states of an object without its parentheses: ``sliced, on [cutting board]``.
+
+    >>> [state.related for state in parse_states("sliced, on [cutting board]")]
+    [None, 'cutting board']
+    """
+    return tuple(node for node in _parse_one(grammar.state_list, text, source) if isinstance(node, ast.Node))
 
 
 # --- turning a failure into a message -------------------------------------------------

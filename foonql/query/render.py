@@ -27,9 +27,9 @@ from collections.abc import Iterable, Sequence
 
 from foonql.analysis import object_kind
 from foonql.model import FunctionalUnit, ObjectNode, State
-from foonql.query.tokens import quote_string
+from foonql.query.tokens import quote_item, quote_string
 
-__all__ = ["object_json", "object_literal", "unit_json", "step_command", "number_text", "table_lines"]
+__all__ = ["object_json", "render_object", "render_objects", "unit_json", "step_command", "number_text", "table_lines"]
 
 
 def _state_text(state: State) -> str:
@@ -46,23 +46,34 @@ def object_json(node: ObjectNode) -> dict:
             "ingredients": sorted(node.ingredients)}
 
 
-def object_literal(node: ObjectNode) -> str:
-    """An object node in FoonQL notation, which parses back to the same node.
+def render_object(node: ObjectNode, bare: bool = True) -> str:
+    """An object node in FoonQL notation, which parses back to the same node (a message pastes back).
 
-    (FoonQL gives a state ingredients or a related object; no FOON-111 state has both.)
+    The label is quoted; states, ingredients and related objects are bare
+    where FoonQL reads them back as written, quoted otherwise; without
+    ``bare``, all quoted (FoonQL gives a state ingredients or a related
+    object; no FOON-111 state has both).
 
-    >>> print(object_literal(ObjectNode("salt", (State("granulated"), State("in", related="bowl")))))
-    "salt" ("granulated", "in" ["bowl"])
+    >>> print(render_object(ObjectNode("salt", (State("granulated"), State("in", related="salt shaker")))))
+    "salt" (granulated, in [salt shaker])
+    >>> print(render_object(ObjectNode("bowl", (State("contains", frozenset({"black pepper", "oil"})),))))
+    "bowl" (contains {black pepper, oil})
     """
+    quote = quote_item if bare else quote_string
     states = []
     for state in node.states:
-        text = quote_string(state.label)
+        text = quote(state.label)
         if state.ingredients:
-            text += " {" + ", ".join(quote_string(item) for item in sorted(state.ingredients)) + "}"
+            text += " {" + ", ".join(quote(item) for item in sorted(state.ingredients)) + "}"
         elif state.related:
-            text += f" [{quote_string(state.related)}]"
+            text += f" [{quote(state.related)}]"
         states.append(text)
     return quote_string(node.label) + (f" ({', '.join(states)})" if states else "")
+
+
+def render_objects(nodes: Iterable[ObjectNode]) -> str:
+    """Object nodes in FoonQL notation, separated by ``, `` (a kitchen set's inside)."""
+    return ", ".join(render_object(node) for node in nodes)
 
 
 def unit_json(unit: FunctionalUnit, sources: bool = False) -> dict:

@@ -42,13 +42,21 @@ from dataclasses import dataclass
 
 from foonql.errors import Span, UnknownObjectError
 from foonql.model import FoonNetwork, FunctionalUnit, ObjectNode, State, normalize_label
+from foonql.query import ast
+from foonql.query.render import render_object
 
-__all__ = ["MAX_SUGGESTIONS", "matches", "singulars", "Vocabulary"]
+__all__ = ["MAX_SUGGESTIONS", "object_node", "matches", "singulars", "Vocabulary"]
 
 MAX_SUGGESTIONS = 6
 """How many nodes an unknown or ambiguous goal lists."""
 
 _WORD = re.compile(r"[^\s]+")
+
+
+def object_node(literal: ast.ObjectLiteral) -> ObjectNode:
+    """The object node an object literal writes (labels normalised, states as a set)."""
+    return ObjectNode(literal.label, tuple(State(state.label, frozenset(state.ingredients), state.related)
+                                           for state in literal.states))
 
 
 def matches(pattern: ObjectNode, node: ObjectNode) -> bool:
@@ -123,6 +131,10 @@ class Vocabulary:
             self.by_label[node.label].append(node)
         self._keys: dict[int, dict[tuple, ObjectNode]] = {3: self.nodes}
 
+    def matching(self, pattern: ObjectNode) -> list[ObjectNode]:
+        """The nodes that ``pattern`` describes (:func:`matches`), in the order of the network."""
+        return [node for node in self.by_label.get(pattern.label, ()) if matches(pattern, node)]
+
     # -- resolution ------------------------------------------------------------
 
     def resolve_object(self, pattern: ObjectNode, level: int = 3, *, written: str | None = None,
@@ -138,9 +150,8 @@ class Vocabulary:
         if exact is not None:
             return exact
         named = frozenset(state.label for state in pattern.states)
-        candidates = [_Candidate(node, named) for node in self.by_label.get(pattern.label, ())
-                      if matches(pattern, node)]
-        return self._choose(candidates, written or str(pattern), span, text)
+        candidates = [_Candidate(node, named) for node in self.matching(pattern)]
+        return self._choose(candidates, written or render_object(pattern), span, text)
 
     def resolve_phrase(self, phrase: str, *, span: Span | None = None,
                        text: str | None = None) -> ObjectNode:
@@ -189,7 +200,7 @@ class Vocabulary:
         if len(candidates) == 1:
             return candidates[0].node
         if candidates:
-            names = sorted(str(candidate.node) for candidate in candidates)
+            names = sorted(render_object(candidate.node) for candidate in candidates)
             raise UnknownObjectError(f"`{written}` is ambiguous: it names {len(names)} object nodes",
                                      span, text, tuple(names[:MAX_SUGGESTIONS]))
         raise UnknownObjectError(f"no object node of the knowledge base is `{written}`", span, text,
@@ -214,7 +225,7 @@ class Vocabulary:
     # -- suggestions -------------------------------------------------------------
 
     def nearest(self, written: str, count: int = MAX_SUGGESTIONS) -> tuple[str, ...]:
-        """The object nodes nearest to ``written``, as FOON text.
+        """The object nodes nearest to ``written``, in FoonQL notation (they paste back).
 
         First the nodes whose label shares a word with ``written`` (goal
         nodes, then nodes with fewer states, first), then those whose label,
@@ -233,7 +244,7 @@ class Vocabulary:
             forms[str(node)].append(node)
         close = difflib.get_close_matches(target, list(forms), n=count, cutoff=0.6)
         similar = (node for form in close for node in sorted(forms[form], key=lambda node: len(node.states)))
-        names = dict.fromkeys(str(node) for node in (*sharing[:count], *similar))
+        names = dict.fromkeys(render_object(node) for node in (*sharing[:count], *similar))
         return tuple(list(names)[:count])
 
 

@@ -1,12 +1,12 @@
 """The front door of FoonQL for scripts, the command line and the TUI.
 
 A :class:`Session` holds one knowledge base and what its statements define
-(kitchens, the previous result). :meth:`Session.run` parses a whole text
-first (a syntax error anywhere stops it before anything runs), then compiles
-and executes each statement in turn, so a statement sees what the ones before
-it did (a ``LOAD``, a ``KITCHEN``). The first error stops the run and is
-raised; an ``ASSERT`` that fails is a result (``passed`` False), not an
-error, so that ``foonql test`` can report every one.
+(kitchens, cost tables, the previous result). :meth:`Session.run` parses a
+whole text first (a syntax error anywhere stops it before anything runs),
+then compiles and executes each statement in turn, so a statement sees what
+the ones before it did (a ``LOAD``, a ``KITCHEN``). The first error stops the
+run and is raised; an ``ASSERT`` that fails is a result (``passed`` False),
+not an error, so that ``foonql test`` can report every one.
 
 >>> session = Session()
 >>> make, check = session.run('MAKE "water" GIVEN kitchen USING paper ; ASSERT STEPS <= 2 ;')
@@ -22,10 +22,13 @@ import os
 from collections.abc import Callable, Iterator
 
 from foonql.kb import default_kb
-from foonql.query.compile import compile_statement
-from foonql.query.execute import Workspace, execute
+from foonql.motion import default_library
+from foonql.query.compile import compile
+from foonql.query.context import Runtime
+from foonql.query.execute import execute
 from foonql.query.parse import parse_query
 from foonql.query.results import StatementResult
+from foonql.query.views import StoreViews
 from foonql.rdf import KnowledgeBase
 
 __all__ = ["Session", "StatementResult"]
@@ -38,12 +41,19 @@ class Session:
     ----------
     kb : KnowledgeBase, optional
         The knowledge base; None for :func:`foonql.kb.default_kb` (the
-        embedded recipes in memory).
+        embedded recipes in memory; its first ``LOAD`` says it merges into them).
     writable : bool
         Allow ``SPARQL`` updates (refused otherwise).
+    guard_store : bool
+        Refuse ``LOAD`` too unless ``writable``, when ``kb`` persists (a
+        folder or an endpoint): ``foonql test`` leaves a store as it was.
     base_dir : path
         The folder relative paths of scripts start from (the script's own
         folder, for ``foonql run``). Folders of output files are created.
+    output_dir : path, optional
+        Where relative output paths (``EXPORT ... TO``, ``PLOT``, ``TO``,
+        ``FRAMES``) start instead of ``base_dir`` (``foonql test`` writes
+        under a temporary folder).
     frames_dir : path, optional
         Where ``SIMULATE`` statements without ``FRAMES`` write camera frames,
         one folder ``line-<n>`` each (``foonql simulate --frames``).
@@ -53,19 +63,30 @@ class Session:
     """
 
     def __init__(self, kb: KnowledgeBase | None = None, writable: bool = False,
-                 base_dir: str | os.PathLike = ".", *, frames_dir: str | os.PathLike | None = None,
+                 base_dir: str | os.PathLike = ".", *, guard_store: bool = False,
+                 output_dir: str | os.PathLike | None = None,
+                 frames_dir: str | os.PathLike | None = None,
                  sim_progress: Callable[[int, int, object], None] | None = None):
+        embedded = kb is None
         self.kb = default_kb() if kb is None else kb
-        self.workspace = Workspace(self.kb, writable, base_dir, frames_dir, sim_progress)
+        self.runtime = Runtime(self.kb, StoreViews(self.kb), default_library(), writable=writable,
+                               guarded=guard_store and self.kb.location != "memory", base_dir=base_dir,
+                               output_dir=output_dir, frames_dir=frames_dir, sim_progress=sim_progress,
+                               embedded=embedded)
 
     @property
     def writable(self) -> bool:
-        return self.workspace.writable
+        return self.runtime.writable
 
     @property
     def kitchens(self) -> tuple[str, ...]:
         """The names of the kitchens defined so far (``kitchen``, the default one, first)."""
-        return ("kitchen", *sorted(self.workspace.kitchens))
+        return ("kitchen", *sorted(self.runtime.bindings.kitchens))
+
+    @property
+    def cost_tables(self) -> dict[str, object]:
+        """The cost tables named so far, name -> :class:`~foonql.query.statements.costs.CostTable`."""
+        return dict(self.runtime.bindings.cost_tables)
 
     def iter_run(self, text: str, source: str = "<string>", *,
                  sim_progress: Callable[[int, int, object], None] | None = None) -> Iterator[StatementResult]:
@@ -82,15 +103,15 @@ class Session:
             At the statement that fails; the statements before it have run.
         """
         script = parse_query(text, source)
-        workspace = self.workspace
-        session_progress = workspace.sim_progress
+        runtime = self.runtime
+        session_progress = runtime.sim_progress
         if sim_progress is not None:
-            workspace.sim_progress = sim_progress
+            runtime.sim_progress = sim_progress
         try:
             for statement in script.statements:
-                yield execute(compile_statement(statement, workspace, text), workspace, text)
+                yield execute(compile(statement, runtime.context(text)), runtime, text)
         finally:
-            workspace.sim_progress = session_progress
+            runtime.sim_progress = session_progress
 
     def run(self, text: str, source: str = "<string>") -> list[StatementResult]:
         """Run every statement of ``text``; the results in order (see :meth:`iter_run`)."""

@@ -6,13 +6,19 @@ import json
 
 import pytest
 
-from foonql.errors import CompileError, UnknownObjectError
+from foonql.errors import CompileError, ExecuteError, UnknownObjectError
 from foonql.kb import default_kb
 from foonql.model import ObjectNode, State
-from foonql.query import parse_query, plan
-from foonql.query.compile import compile_statement, object_node, read_kitchen_file
+from foonql.formats import read_kitchen
+from foonql.query import Session, parse_query
+from foonql.query.compile import compile
+from foonql.query.context import Runtime
+from foonql.query.execute import execute
+from foonql.query.resolve import object_node
+from foonql.query.statements import Operation
+from foonql.query.statements.costs import DEFAULT_COSTS, success_rate_cost
+from foonql.query.statements.make import MakeOp
 from foonql.rdf.sparql_kind import sparql_is_update
-from foonql.query.execute import Workspace, execute
 
 
 @pytest.fixture(scope="module")
@@ -21,21 +27,21 @@ def kb():
 
 
 @pytest.fixture
-def workspace(kb, tmp_path) -> Workspace:
-    return Workspace(kb, base_dir=tmp_path)
+def workspace(kb, tmp_path) -> Runtime:
+    return Session(kb, base_dir=tmp_path).runtime
 
 
-def compile_all(workspace: Workspace, text: str, source: str = "q.fql") -> list[plan.Operation]:
+def compile_all(workspace: Runtime, text: str, source: str = "q.fql") -> list[Operation]:
     """Compile each statement, running it as a session would (kitchens and results are needed later)."""
     ops = []
     for statement in parse_query(text, source).statements:
-        op = compile_statement(statement, workspace, text)
+        op = compile(statement, workspace.context(text))
         execute(op, workspace, text)
         ops.append(op)
     return ops
 
 
-def error_of(workspace: Workspace, text: str, kind=CompileError) -> str:
+def error_of(workspace: Runtime, text: str, kind=CompileError) -> str:
     with pytest.raises(kind) as caught:
         compile_all(workspace, text)
     return str(caught.value)
@@ -43,10 +49,10 @@ def error_of(workspace: Workspace, text: str, kind=CompileError) -> str:
 
 def test_make_defaults_and_names(workspace):
     op, = compile_all(workspace, 'MAKE "chopped tomato" GIVEN kitchen ;')
-    assert isinstance(op, plan.MakeOp)
+    assert isinstance(op, MakeOp)
     assert (op.strategy, op.level, op.kitchen.name, op.written) == ("optimal", 3, "kitchen", '"chopped tomato"')
     assert str(op.goal) == "tomato (chopped, on [cutting board])"
-    assert op.kitchen.nodes == workspace.default_kitchen() and len(op.kitchen.nodes) == 100
+    assert op.kitchen.nodes == workspace.views.default_kitchen() and len(op.kitchen.nodes) == 100
 
 
 def test_make_options_and_expression_names(workspace):
@@ -78,7 +84,7 @@ def test_kitchen_algebra(workspace):
     assert "shaker (contains {salt})" not in names["d"] and "shaker (contains {oregano})" in names["d"]
     assert len(names["d"]) == 99
     assert names["e"] == {"knife (clean)", "bowl (empty)", "spoon (clean)"}
-    assert workspace.kitchens.keys() == {"a", "b", "c", "d", "e"}
+    assert workspace.bindings.kitchens.keys() == {"a", "b", "c", "d", "e"}
 
 
 def test_kitchen_items_unknown_to_the_kb_are_kept_and_listed(workspace):
@@ -104,7 +110,7 @@ def test_unknown_kitchen(workspace):
 def test_unknown_and_ambiguous_goals(workspace):
     message = error_of(workspace, 'MAKE "tomato" GIVEN kitchen ;', UnknownObjectError)
     assert message.startswith("q.fql:1:6: `tomato` is ambiguous: it names 6 object nodes; nearest known: "
-                              "tomato (chopped, in [bowl]), ")
+                              '"tomato" (chopped, in [bowl]), ')  # FoonQL: each candidate pastes back
     assert message.endswith('\n  MAKE "tomato" GIVEN kitchen ;\n       ^^^^^^^^')
     message = error_of(workspace, 'MAKE "pizza" (baked) GIVEN kitchen ;', UnknownObjectError)
     assert message.startswith('q.fql:1:6: no object node of the knowledge base is `"pizza" (baked)`')
@@ -115,11 +121,13 @@ def test_kitchen_files(workspace, tmp_path):
                                     "S\tin\t[shaker]\n", encoding="utf-8")
     (tmp_path / "k.json").write_text(json.dumps({"objects": [
         {"label": "jar", "states": [{"label": "contains", "ingredients": ["jelly"]}]}]}), encoding="utf-8")
-    assert {str(n) for n in read_kitchen_file(tmp_path / "k.txt")} == {
+    assert {str(n) for n in read_kitchen(tmp_path / "k.txt")} == {
         "tomato (whole)", "salt (granulated, in [shaker])"}
     ops = compile_all(workspace, 'KITCHEN a FROM "k.txt" ; KITCHEN b FROM "k.json" ;')
-    assert {str(n) for n in ops[1].kitchen.nodes} == {"jar (contains {jelly})"}
-    assert ops[1].kitchen.unknown == ()
+    assert ops[1].path == tmp_path / "k.json"  # compiling names the file; running reads it
+    kitchen = workspace.bindings.kitchens["b"]
+    assert {str(n) for n in kitchen.nodes} == {"jar (contains {jelly})"}
+    assert kitchen.unknown == ()
 
 
 @pytest.mark.parametrize(("content", "message"), [
@@ -129,7 +137,7 @@ def test_kitchen_files(workspace, tmp_path):
 ])
 def test_bad_kitchen_files(workspace, tmp_path, content, message):
     (tmp_path / "k.txt").write_text(content, encoding="utf-8")
-    assert error_of(workspace, 'KITCHEN a FROM "k.txt" ;') == (
+    assert error_of(workspace, 'KITCHEN a FROM "k.txt" ;', ExecuteError) == (
         f"q.fql:1:1: cannot read the kitchen file: {message}\n"
         '  KITCHEN a FROM "k.txt" ;\n'
         "  ^^^^^^^^^^^^^^^^^^^^^^^^")
@@ -137,16 +145,18 @@ def test_bad_kitchen_files(workspace, tmp_path, content, message):
 
 def test_bad_json_kitchen_file(workspace, tmp_path):
     (tmp_path / "k.json").write_text('[{"label": 3}]', encoding="utf-8")
-    assert "k.json: $.units[0].inputs[0].label: expected" in error_of(workspace, 'KITCHEN a FROM "k.json" ;')
+    assert "k.json: $.units[0].inputs[0].label: expected" in error_of(
+        workspace, 'KITCHEN a FROM "k.json" ;', ExecuteError)
     (tmp_path / "k.json").write_text('[{"label": ', encoding="utf-8")
     assert "cannot read the kitchen file: k.json:1:12: invalid JSON" in error_of(
-        workspace, 'KITCHEN a FROM "k.json" ;')
+        workspace, 'KITCHEN a FROM "k.json" ;', ExecuteError)
 
 
 def test_missing_files(workspace):
-    assert error_of(workspace, 'LOAD "a.txt", "nowhere.txt" ;').startswith(
+    """Compiling opens no file: a missing one is found when the statement runs."""
+    assert error_of(workspace, 'LOAD "a.txt", "nowhere.txt" ;', ExecuteError).startswith(
         "q.fql:1:1: no such file or folder: a.txt")
-    assert error_of(workspace, 'KITCHEN k FROM "nowhere.txt" ;').startswith(
+    assert error_of(workspace, 'KITCHEN k FROM "nowhere.txt" ;', ExecuteError).startswith(
         "q.fql:1:1: no such file or folder: nowhere.txt")
 
 
@@ -195,8 +205,8 @@ def test_neither_query_nor_update(workspace, text):
 
 
 def test_writable_workspace_accepts_updates(kb):
-    writable = Workspace(kb, writable=True)
-    op = compile_statement(parse_query('SPARQL "CLEAR ALL" ;').statements[0], writable)
+    writable = Session(kb, writable=True).runtime
+    op = compile(parse_query('SPARQL "CLEAR ALL" ;').statements[0], writable.context('SPARQL "CLEAR ALL" ;'))
     assert op.update is True
 
 
@@ -256,21 +266,26 @@ def test_cost_tables_named_copied_and_written_in_place(workspace):
     assert fast.motions == (("chop", 0.5), ("pick-and-place", 0.0), ("pour", 2.0))
     assert (fast.name, same.name, by_fast.name, by_same.name) == ("fast", "same", "fast", "same")
     assert same == fast == by_same and not same.by_success_rate
-    assert workspace.cost_tables.keys() == {"fast", "same"}
+    assert workspace.bindings.cost_tables.keys() == {"fast", "same"}
     assert (in_place.name, in_place.motions) == ("{ pour = 3 }", (("pour", 3.0),))
-    assert default is plan.DEFAULT_COSTS and default.spec() is None
+    assert default is DEFAULT_COSTS and default.spec() is None
 
 
 def test_cost_tables_from_a_file_and_by_success_rate(workspace, tmp_path):
     (tmp_path / "costs.json").write_text('{"Pour": 2, "chop": 0.5}', encoding="utf-8")
-    named, in_place, rates = (op.costs for op in compile_all(workspace, '''
+    text = '''
         COSTS measured FROM "costs.json" ;
         MAKE "water" GIVEN kitchen COSTS FROM "costs.json" ;
         MAKE "water" GIVEN kitchen COSTS BY SUCCESS RATE ;
-    '''))
+    '''
+    ops = compile_all(workspace, text)
+    assert ops[1].costs.path == tmp_path / "costs.json"  # read when the statement runs
+    named = workspace.bindings.cost_tables["measured"]
+    in_place = execute(ops[1], workspace, text).costs
+    rates = ops[2].costs
     assert named == in_place and named.motions == (("chop", 0.5), ("pour", 2.0))
     assert (named.name, in_place.name, rates.name) == ("measured", 'FROM "costs.json"', "BY SUCCESS RATE")
-    assert rates.by_success_rate and rates.spec() is plan.success_rate_cost
+    assert rates.by_success_rate and rates.spec() is success_rate_cost
 
 
 @pytest.mark.parametrize(("text", "message"), [
@@ -308,9 +323,9 @@ def test_cost_table_errors_quote_the_line(workspace):
 def test_bad_cost_files(workspace, tmp_path, content, message):
     if content is not None:
         (tmp_path / "c.json").write_text(content, encoding="utf-8")
-    assert error_of(workspace, 'STATS ;\nCOSTS c FROM "c.json" ;') == (
+    assert error_of(workspace, 'STATS ;\nCOSTS c FROM "c.json" ;', ExecuteError) == (
         f"q.fql:2:9: {message}\n"
         '  COSTS c FROM "c.json" ;\n'
         "          ^^^^^^^^^^^^^")
-    assert error_of(workspace, 'MAKE "water" GIVEN kitchen COSTS FROM "c.json" ;').startswith(
+    assert error_of(workspace, 'MAKE "water" GIVEN kitchen COSTS FROM "c.json" ;', ExecuteError).startswith(
         f"q.fql:1:34: {message}\n")

@@ -10,8 +10,9 @@ from foonql import kb as knowledge
 from foonql.analysis import centrality, frequency
 from foonql.errors import CompileError, ExecuteError
 from foonql.model import validate_task_tree
-from foonql.query import execute
+from foonql.query import views
 from foonql.query.session import Session
+from foonql.query.statements.costs import DEFAULT_COSTS
 
 OBJECT_KEYS = ["label", "states", "ingredients"]
 
@@ -48,7 +49,7 @@ def test_make_found_json(session):
 def test_make_found_text(session):
     lines = one(session, 'MAKE "chopped tomato" GIVEN kitchen ;').to_text().splitlines()
     assert lines == [
-        "MAKE tomato (chopped, on [cutting board]) GIVEN kitchen USING optimal: found, 3 steps, cost 3, "
+        'MAKE "tomato" (chopped, on [cutting board]) GIVEN kitchen USING optimal: found, 3 steps, cost 3, '
         "proven optimal",
         "  1. pick-and-place tomato (whole) onto cutting board -> tomato (whole, on [cutting board]), "
         "cutting board (contains {tomato})",
@@ -68,8 +69,13 @@ def test_make_not_found(session):
     assert data["additions"] == data["missing"]
     assert "knife (clean)" in data["reason"]
     assert result.task_tree is None and [str(n) for n in result.missing] == ["knife (clean)"]
-    assert result.to_text().splitlines()[1:] == ["  missing: knife (clean)",
-                                                 "  adding knife (clean) to the kitchen would make it"]
+    assert result.to_text().splitlines()[1:] == [  # objects in FoonQL notation, which pastes back
+        '  missing: "knife" (clean)',
+        '  adding "knife" (clean) to the kitchen would make it:',
+        '    MAKE "greek salad" (contains {black olive, cucumber, feta cheese, olive oil, onion, oregano, salt, '
+        'tomato}, in [bowl]) GIVEN (kitchen - { "knife" }) + { "knife" (clean) } ;']
+    retry, = Session().run(result.retry())
+    assert retry.found
 
 
 def test_both_strategies_give_executable_trees(session):
@@ -90,13 +96,13 @@ def test_levels(session):
 
 def test_index_is_built_once_per_store_change(tmp_path):
     session = Session(base_dir=tmp_path)
-    workspace = session.workspace
+    workspace = session.runtime.views
     session.run('MAKE "water" GIVEN kitchen ; MAKE "sandwich" GIVEN kitchen USING paper ;')
     index, vocabulary = workspace.index(3), workspace.vocabulary()
-    retriever = workspace.retriever(3, workspace.default_kitchen())
+    retriever = workspace.retriever(3, workspace.default_kitchen(), DEFAULT_COSTS, None)
     session.run('MAKE "sandwich" GIVEN kitchen ; SHOW UNITS LIMIT 1 ;')
     assert workspace.index(3) is index and workspace.vocabulary() is vocabulary
-    assert workspace.retriever(3, workspace.default_kitchen()) is retriever
+    assert workspace.retriever(3, workspace.default_kitchen(), DEFAULT_COSTS, None) is retriever
     (tmp_path / "toast.txt").write_text("O\tbread\t1\nS\tsliced\nM\ttoast\nO\ttoast\t0\t!\nS\tcrisp\n//\n",
                                         encoding="utf-8")
     load, make = session.run('LOAD "toast.txt" ; MAKE "toast" GIVEN kitchen ;')
@@ -111,7 +117,7 @@ def test_kitchens_are_kept_by_the_session(tmp_path):
     assert session.kitchens == ("kitchen", "mine")
     assert kitchen.to_json()["size"] == 2
     assert kitchen.to_json()["unknown"] == [{"label": "nonesuch", "states": [], "ingredients": []}]
-    assert kitchen.to_text() == "KITCHEN mine: 2 object nodes; 1 not in the knowledge base: nonesuch"
+    assert kitchen.to_text() == 'KITCHEN mine: 2 object nodes; 1 not in the knowledge base: "nonesuch"'
 
 
 def test_show_units(session):
@@ -199,11 +205,11 @@ def test_asserts(session):
         (True, "STEPS = 6", "6 steps"),
         (False, "STEPS != 6", "6 steps"),
         (True, "COST < 6.5", "cost 6"),
-        (True, 'USES MOTION "Spread"', "the task tree uses motion 'Spread'"),
-        (False, 'NOT USES MOTION "spread"', "the task tree uses motion 'spread'"),
-        (True, 'USES OBJECT "knife"', "the task tree uses knife"),
-        (False, 'USES OBJECT "knife" ("dirty")', "the task tree does not use knife (dirty)"),
-        (True, 'NOT USES OBJECT "tomato"', "the task tree does not use tomato"),
+        (True, 'USES MOTION "Spread"', 'the task tree uses motion "Spread"'),
+        (False, 'NOT USES MOTION "spread"', 'the task tree uses motion "spread"'),
+        (True, 'USES OBJECT "knife"', 'the task tree uses "knife"'),
+        (False, 'USES OBJECT "knife" (dirty)', 'the task tree does not use "knife" (dirty)'),
+        (True, 'NOT USES OBJECT "tomato"', 'the task tree does not use "tomato"'),
         (True, "COUNT = 30", "30 rows"),
         (False, "COUNT >= 31", "30 rows"),
     ]
@@ -273,7 +279,7 @@ def test_a_cost_table_changes_the_optimal_tree(session):
     assert costly.task_tree.proven_optimal
     validate_task_tree(costly.task_tree)
     assert costly.to_text().splitlines()[0] == (
-        "MAKE milk (in [bowl]) GIVEN kitchen USING optimal COSTS { beat = 10 }: found, 4 steps, cost 4, "
+        'MAKE "milk" (in [bowl]) GIVEN kitchen USING optimal COSTS { beat = 10 }: found, 4 steps, cost 4, '
         "proven optimal")
 
 
@@ -295,15 +301,15 @@ def test_costs_json_and_text():
     data = make.to_json()
     assert data["costs"] == {"name": "fast", "by": "motion", "table": {"chop": 0.5, "pour": 2.0}}
     assert data["cost"] == 4.0 and data["steps"] == 2
-    assert make.to_text().startswith("MAKE water (in [drinking glass]) GIVEN kitchen USING optimal COSTS fast: ")
+    assert make.to_text().startswith('MAKE "water" (in [drinking glass]) GIVEN kitchen USING optimal COSTS fast: ')
     assert plain.to_json()["costs"] == {"name": None, "by": "motion", "table": {}}
     assert " COSTS " not in plain.to_text()
 
 
 def test_equal_cost_tables_share_a_retriever(monkeypatch):
     built = []
-    real = execute.TaskTreeRetriever
-    monkeypatch.setattr(execute, "TaskTreeRetriever",
+    real = views.TaskTreeRetriever
+    monkeypatch.setattr(views, "TaskTreeRetriever",
                         lambda *args, **kwargs: built.append(kwargs["cost"]) or real(*args, **kwargs))
     Session().run('''COSTS slow = { pour = 2 } ; MAKE "water" GIVEN kitchen COSTS slow ;
         MAKE "water" GIVEN kitchen COSTS { "Pour" = 2.0 } ; MAKE "sandwich" GIVEN kitchen COSTS slow ;

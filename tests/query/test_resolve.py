@@ -63,7 +63,7 @@ def test_the_plural_rule_needs_a_known_singular(recipes):
 def test_ambiguous_phrase_lists_the_candidates(recipes):
     with pytest.raises(UnknownObjectError) as caught:
         recipes.resolve_phrase("boiling water")
-    assert caught.value.suggestions == ("water (boiling, in [kettle])", "water (boiling, in [pot])")
+    assert caught.value.suggestions == ('"water" (boiling, in [kettle])', '"water" (boiling, in [pot])')
     assert str(caught.value).startswith("`boiling water` is ambiguous: it names 2 object nodes; nearest known: ")
 
 
@@ -71,15 +71,16 @@ def test_unknown_phrase_suggests_nodes_sharing_a_word_first(recipes):
     with pytest.raises(UnknownObjectError) as caught:
         recipes.resolve_phrase("salad")
     assert caught.value.suggestions[:2] == (
-        "greek salad (contains {black olive,cucumber,feta cheese,olive oil,onion,oregano,salt,tomato}, in [bowl])",
-        "tomato salad (contains {basil,black pepper,olive oil,salt,tomato,vinegar}, in [bowl])",
+        '"greek salad" (contains {black olive, cucumber, feta cheese, olive oil, onion, oregano, salt, tomato}, '
+        'in [bowl])',
+        '"tomato salad" (contains {basil, black pepper, olive oil, salt, tomato, vinegar}, in [bowl])',
     )
 
 
 def test_misspelt_phrase_suggests_by_similarity(recipes):
     with pytest.raises(UnknownObjectError) as caught:
         recipes.resolve_phrase("tomahto")
-    assert caught.value.suggestions[0] == "tomato (whole)"
+    assert caught.value.suggestions[0] == '"tomato" (whole)'
 
 
 def test_errors_carry_the_span_and_quote_the_text(recipes):

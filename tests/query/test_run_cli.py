@@ -25,7 +25,7 @@ def test_run_text(tmp_path, capsys):
     assert main(["run", path]) == 0
     out = capsys.readouterr().out
     assert out == (
-        "MAKE water (in [drinking glass]) GIVEN kitchen USING optimal: found, 2 steps, cost 2, proven optimal\n"
+        'MAKE "water" (in [drinking glass]) GIVEN kitchen USING optimal: found, 2 steps, cost 2, proven optimal\n'
         "  1. pour water (in [bottle]) from bottle into pitcher -> pitcher (contains {water}), water (in [pitcher])\n"
         "  2. pour water (in [pitcher]) from pitcher into drinking glass -> drinking glass (contains {water}), "
         "water (in [drinking glass])\n"

@@ -1,0 +1,190 @@
+"""``CENTRALITY``, ``FREQUENCY`` and ``PROJECTION``: the network analysis of the knowledge base.
+
+The options and their defaults are those of :mod:`foonql.analysis`
+(``DEFAULT_LEVEL``, ``DEFAULT_TOP``, ``DEFAULT_BOTTOM``), which the CLI and
+the TUI use too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from foonql.analysis import (
+    DEFAULT_BOTTOM,
+    DEFAULT_LEVEL,
+    DEFAULT_TOP,
+    CentralityRow,
+    centrality,
+    check_figure_path,
+    frequency,
+    plot_centrality,
+    plot_frequency,
+    projection,
+    projection_summary,
+    write_projection,
+)
+from foonql.errors import FoonqlError
+from foonql.query import ast
+from foonql.query.context import QueryContext, Runtime
+from foonql.query.render import number_text, table_lines
+from foonql.query.results import StatementResult
+from foonql.query.statements._base import Operation, StatementKind
+
+__all__ = ["CentralityOp", "FrequencyOp", "ProjectionOp", "CentralityResult", "FrequencyResult",
+           "ProjectionResult", "figure_path", "CENTRALITY", "FREQUENCY", "PROJECTION"]
+
+
+def figure_path(written: str | None, node: ast.Node, ctx: QueryContext) -> Path | None:
+    """The figure file ``PLOT "file"`` names (``.png`` or ``.svg``), None when not written."""
+    if written is None:
+        return None
+    try:
+        return check_figure_path(ctx.output_path(written))
+    except FoonqlError as error:
+        raise ctx.error(str(error), node) from None
+
+
+@dataclass(frozen=True, slots=True)
+class CentralityOp(Operation):
+    """Rank objects by ``measure`` on the one-mode projection at ``level``."""
+
+    kind = "centrality"
+    measure: str = "degree"
+    level: int = DEFAULT_LEVEL
+    top: int = DEFAULT_TOP
+    bottom: int = DEFAULT_BOTTOM
+    plot: Path | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class FrequencyOp(Operation):
+    """Count motions, objects or states; the ``top`` first and ``bottom`` last."""
+
+    kind = "frequency"
+    of: str = "motions"
+    top: int = DEFAULT_TOP
+    bottom: int = DEFAULT_BOTTOM
+    plot: Path | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class ProjectionOp(Operation):
+    """Describe the one-mode projection at ``level``; write it when ``path`` is given."""
+
+    kind = "projection"
+    level: int = DEFAULT_LEVEL
+    path: Path | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class CentralityResult(StatementResult):
+    kind = "centrality"
+    measure: str = ""
+    level: int = DEFAULT_LEVEL
+    rows: tuple[CentralityRow, ...] = ()
+    plot: str | None = None
+
+    @property
+    def count(self) -> int:
+        return len(self.rows)
+
+    def _fields(self) -> dict:
+        return {"measure": self.measure, "level": self.level, "count": self.count, "plot": self.plot,
+                "rows": [{"rank": r.rank, "name": r.name, "object": r.object, "kind": r.kind,
+                          "score": r.score} for r in self.rows]}
+
+    def to_text(self) -> str:
+        header = f"CENTRALITY {self.measure} OF objects AT LEVEL {self.level}"
+        rows = [(r.rank, f"{r.score:.6f}", r.kind, r.name) for r in self.rows]
+        return "\n".join((header, *("  " + line for line in table_lines(("rank", "score", "kind", "object"), rows)),
+                          *([f"  plot: {self.plot}"] if self.plot else [])))
+
+
+@dataclass(frozen=True, slots=True)
+class FrequencyResult(StatementResult):
+    kind = "frequency"
+    of: str = "motions"
+    rows: tuple[tuple[str, int], ...] = ()
+    plot: str | None = None
+
+    @property
+    def count(self) -> int:
+        return len(self.rows)
+
+    def _fields(self) -> dict:
+        return {"of": self.of, "count": self.count, "plot": self.plot,
+                "rows": [{"label": label, "units": units} for label, units in self.rows]}
+
+    def to_text(self) -> str:
+        lines = [f"FREQUENCY OF {self.of} (functional units)",
+                 *("  " + line for line in table_lines(("label", "units"), self.rows))]
+        if self.plot:
+            lines.append(f"  plot: {self.plot}")
+        return "\n".join(lines)
+
+
+@dataclass(frozen=True, slots=True)
+class ProjectionResult(StatementResult):
+    kind = "projection"
+    summary: dict = field(default_factory=dict)
+    files: tuple[str, ...] = ()
+
+    def _fields(self) -> dict:
+        return {**self.summary, "files": list(self.files)}
+
+    def to_text(self) -> str:
+        values = ", ".join(f"{name} {number_text(value) if isinstance(value, float) else value}"
+                           for name, value in self.summary.items())
+        written = f"\n  wrote {', '.join(self.files)}" if self.files else ""
+        return f"PROJECTION: {values}{written}"
+
+
+def _or(value: int | None, default: int) -> int:
+    return default if value is None else value
+
+
+def compile_centrality(node: ast.Centrality, ctx: QueryContext) -> CentralityOp:
+    return CentralityOp(node, node.measure, _or(node.level, DEFAULT_LEVEL), _or(node.top, DEFAULT_TOP),
+                        _or(node.bottom, DEFAULT_BOTTOM), figure_path(node.plot, node, ctx))
+
+
+def run_centrality(op: CentralityOp, runtime: Runtime) -> CentralityResult:
+    rows = tuple(centrality(runtime.kb, op.measure, op.level, op.top, op.bottom))
+    plot = None
+    if op.plot is not None:
+        plot = str(plot_centrality(rows, runtime.output(op.plot),
+                                   title=f"Object centrality ({op.measure}), level {op.level}"))
+    return CentralityResult(op.statement, op.measure, op.level, rows, plot)
+
+
+def compile_frequency(node: ast.Frequency, ctx: QueryContext) -> FrequencyOp:
+    if node.level not in (None, DEFAULT_LEVEL):
+        raise ctx.error(f"FREQUENCY counts labels (level {DEFAULT_LEVEL}); "
+                        f"AT LEVEL {node.level} does not apply", node)
+    return FrequencyOp(node, node.kind, _or(node.top, DEFAULT_TOP), _or(node.bottom, DEFAULT_BOTTOM),
+                       figure_path(node.plot, node, ctx))
+
+
+def run_frequency(op: FrequencyOp, runtime: Runtime) -> FrequencyResult:
+    every = frequency(runtime.kb, op.of, None)
+    chosen = every[:op.top] + every[max(op.top, len(every) - op.bottom):] if op.bottom else every[:op.top]
+    plot = None
+    if op.plot is not None:
+        plot = str(plot_frequency(chosen, runtime.output(op.plot), title=f"Most frequent {op.of}"))
+    return FrequencyResult(op.statement, op.of, tuple(chosen), plot)
+
+
+def compile_projection(node: ast.Projection, ctx: QueryContext) -> ProjectionOp:
+    return ProjectionOp(node, _or(node.level, DEFAULT_LEVEL), ctx.output_path(node.path))
+
+
+def run_projection(op: ProjectionOp, runtime: Runtime) -> ProjectionResult:
+    graph = projection(runtime.kb, op.level)
+    files = () if op.path is None else tuple(str(p) for p in write_projection(graph, runtime.output(op.path)))
+    return ProjectionResult(op.statement, projection_summary(graph), files)
+
+
+CENTRALITY = StatementKind((ast.Centrality,), CentralityOp, compile_centrality, run_centrality, CentralityResult)
+FREQUENCY = StatementKind((ast.Frequency,), FrequencyOp, compile_frequency, run_frequency, FrequencyResult)
+PROJECTION = StatementKind((ast.Projection,), ProjectionOp, compile_projection, run_projection, ProjectionResult)
