@@ -1,4 +1,4 @@
-"""Where the benchmarks find the shared FOON-111 dataset, and a small timing helper."""
+"""Where the benchmarks find FOON-111 (the packaged dataset) and the reference outputs, and a timing helper."""
 
 from __future__ import annotations
 
@@ -7,9 +7,12 @@ import statistics
 import time
 from pathlib import Path
 
+from foonql.kb import dataset_dir
+
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = Path(os.environ.get("FOONQL_SHARED", ROOT.parent / "shared"))
-FOON111 = SHARED / "foon-111"
+FOON111 = dataset_dir("foon-111")
+REFERENCE = Path(os.environ.get("FOONQL_SHARED", ROOT.parent / "shared")) / "reference"
+"""The reference tools' outputs, beside the repository (never part of it): benchmarks only."""
 
 
 def median_time(function, repeat: int = 5) -> float:

@@ -1,8 +1,7 @@
 """Speed of the network analysis on the merged FOON-111: projection + centralities, frequencies.
 
 Run from the repository root: ``python3 benchmarks/bench_analysis.py [--runs N]``.
-FOON-111 is read from ``../shared/foon-111`` beside the repository, or from
-``$FOONQL_SHARED/foon-111``, and merged into an in-memory store once. Each
+FOON-111 (the packaged dataset) is merged into an in-memory store once. Each
 projection run starts from the store (the cached projection is dropped by
 marking the store changed); each centrality run computes degree, eigenvector
 and Katz. Prints medians of wall-clock time (and mean CPU time), the targets of issue 3 and
@@ -47,7 +46,7 @@ def main() -> None:
     runs = parser.parse_args().runs
     folder = FOON111
     if not folder.is_dir():
-        sys.exit(f"FOON-111 is missing at {folder} (set FOONQL_SHARED)")
+        sys.exit(f"FOON-111 is missing at {folder}")
     kb = knowledge.open_kb()
     start = time.perf_counter()
     report = knowledge.load(kb, [folder], show_progress=False)

@@ -6,8 +6,7 @@ in a fresh process: *cold* with an empty cache folder (the WordNet corpus
 is laid out, nltk's reader loaded, every label looked up), *warm* with the
 cache of the cold run (median of ``--runs``). Then the stages, in this
 process. Prints wall-clock and CPU seconds beside the targets of issue 3
-(<= 30 s cold, <= 5 s warm). FOON-111 is read from ``../shared/foon-111``
-or ``$FOONQL_SHARED/foon-111``.
+(<= 30 s cold, <= 5 s warm). FOON-111 is the packaged dataset.
 """
 
 from __future__ import annotations
@@ -85,7 +84,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3, help="warm runs to take the median of (default 3)")
     runs = parser.parse_args().runs
     if len(list(FOON111.glob("*.txt"))) != 111:
-        sys.exit(f"expected the 111 FOON-111 files in {FOON111} (set FOONQL_SHARED)")
+        sys.exit(f"expected the 111 FOON-111 files in {FOON111} ")
     if not (wordnet_source() / "data.noun").exists():
         sys.exit("WordNet is not installed (apt-get install wordnet-base wordnet-sense-index)")
     with tempfile.TemporaryDirectory() as folder:

@@ -1,15 +1,13 @@
 """Speed of the FOON readers: parse all 111 files of FOON-111 (text and JSON).
 
 Run from the repository root: ``python3 benchmarks/bench_parse.py [--runs N]``.
-FOON-111 is read from ``../shared/foon-111`` beside the repository, or from
-``$FOONQL_SHARED/foon-111``. Prints the median of several runs (files are
+FOON-111 is the packaged dataset. Prints the median of several runs (files are
 read from disk in every run), units per second, and the target of issue 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import os
 import statistics
 import sys
 import time
@@ -19,8 +17,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from foonql.formats import generate_foon_json, parse_foon_json, read_foon  # noqa: E402
+from foonql.kb import dataset_dir  # noqa: E402
 
-SHARED = Path(os.environ.get("FOONQL_SHARED", ROOT.parent / "shared"))
 TARGET_SECONDS = 0.3
 
 
@@ -42,9 +40,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=15, help="runs to take the median of (default 15)")
     runs = parser.parse_args().runs
-    files = sorted((SHARED / "foon-111").glob("*.txt"))
+    files = sorted(dataset_dir("foon-111").glob("*.txt"))
     if len(files) != 111:
-        sys.exit(f"expected the 111 FOON-111 files in {SHARED / 'foon-111'}, found {len(files)} (set FOONQL_SHARED)")
+        sys.exit(f"expected the 111 FOON-111 files in {dataset_dir('foon-111')}, found {len(files)}")
 
     seconds, cpu, subgraphs = timed(lambda: [read_foon(path) for path in files], runs)
     units = sum(len(subgraph.units) for subgraph in subgraphs)

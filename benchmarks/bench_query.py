@@ -9,8 +9,7 @@ Run from the repository root: ``python3 benchmarks/bench_query.py [--runs N]
    fresh workspace, so the vocabulary of object nodes is built every time.
    Compiling needs the kitchens the script defines, so KITCHEN statements are
    also executed; nothing else is. Target of issue 4: <= 0.5 s.
-2. **MAKE on the merged FOON-111** (``../shared/foon-111``, or under
-   ``$FOONQL_SHARED``): the store loaded and the retrieval index built, one
+2. **MAKE on the merged FOON-111** (the packaged dataset): the store loaded and the retrieval index built, one
    ``MAKE <goal> GIVEN kitchen USING <strategy> ;`` statement per goal, timed
    whole through :meth:`Session.run` (parse, resolve, retrieve, validate the
    tree, build the result). Goals: every file's goal node, then other object
@@ -111,7 +110,7 @@ def _percentile(values: list[float], share: float) -> float:
 
 def bench_make(goal_count: int, seed: int) -> None:
     if not FOON111.is_dir():
-        print(f"FOON-111 is missing at {FOON111} (set FOONQL_SHARED); MAKE not measured")
+        print(f"FOON-111 is missing at {FOON111}; MAKE not measured")
         return
     kb = knowledge.open_kb()
     start = time.perf_counter()

@@ -1,6 +1,6 @@
 """Task-tree retrieval speed and results, printed.
 
-1. The merged FOON-111 (all ``../shared/foon-111/*.txt``) with its default
+1. The merged FOON-111 (the packaged dataset) with its default
    kitchen: every file's goal node plus other objects, each strategy.
 2. The reference tools' run (``../shared/reference/retrieval-fga-6e1b1b2.json``):
    their merged file, their kitchen and their 36 goals, side by side.
@@ -29,6 +29,7 @@ from generate_network import generate_network
 from foonql.algorithms import STRATEGIES, TaskTreeRetriever, build_index
 from foonql.errors import FoonValueError, NoTaskTreeError
 from foonql.formats import parse_foon, read_foon
+from foonql.kb import dataset_dir
 from foonql.model import (
     FoonNetwork,
     FunctionalUnit,
@@ -107,7 +108,7 @@ def _summary(strategy: str, runs: list[dict], setup: float) -> None:
 
 
 def bench_foon111(extra_goals: int, seed: int) -> None:
-    files = sorted((SHARED / "foon-111").glob("*.txt"))
+    files = sorted(dataset_dir("foon-111").glob("*.txt"))
     subgraphs, read_time, _ = _timed(lambda: [read_foon(path) for path in files])
     network = FoonNetwork(unit for subgraph in subgraphs for unit in subgraph.units)
     goals = [ref.node for subgraph in subgraphs for unit in subgraph.units
@@ -137,6 +138,10 @@ def _reference_node(index, searched: dict) -> ObjectNode | None:
 
 
 def bench_reference() -> None:
+    if not (SHARED / "reference" / REFERENCE_RUN).is_file():
+        print(f"\nReference run skipped: the reference tools' outputs are not at {SHARED / 'reference'} "
+              "(set FOONQL_SHARED)")
+        return
     run = json.loads((SHARED / "reference" / REFERENCE_RUN).read_text())
     merged = SHARED / "reference" / run["meta"]["merged_foon"]
     index = build_index(read_foon(merged).units)

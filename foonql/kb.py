@@ -6,21 +6,29 @@ scripts may call them too.
 
 from __future__ import annotations
 
+import gzip
 import os
 from collections.abc import Iterable
 from pathlib import Path
 
+from foonql.data import DATASETS, RECIPES, data_path
+from foonql.errors import FoonValueError
 from foonql.formats import iter_foon_files, read_subgraph, write_foon, write_foon_json
 from foonql.model import FoonNetwork, Subgraph
 from foonql.progress import progress
-from foonql.rdf import KnowledgeBase, MergeReport, open_kb
+from foonql.rdf import KnowledgeBase, MergeReport
+from foonql.rdf import open_kb as open_store
 from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, read_rdf
 from foonql.rdf.merge import SourceInfo, merge_units
 
 __all__ = [
-    "RECIPES",
+    "DATASET_NAMES",
     "EXPORT_FORMATS",
+    "recipes_dir",
+    "dataset_dir",
     "open_kb",
+    "open_dataset",
+    "write_dataset_dump",
     "default_kb",
     "read_subgraphs",
     "load",
@@ -28,8 +36,61 @@ __all__ = [
     "export",
 ]
 
-RECIPES = Path(__file__).resolve().parents[1] / "recipes"
 EXPORT_FORMATS = (*RDF_FORMATS, "foon", "json")
+DATASET_NAMES = ("foon-111",)
+"""The named datasets packaged with foonql (``datasets/<name>/`` and its dump ``<name>.nt.gz``)."""
+
+
+def recipes_dir() -> Path:
+    """The embedded default knowledge base's folder, ``recipes/``."""
+    return data_path(RECIPES)
+
+
+def dataset_dir(name: str) -> Path:
+    """The folder of FOON files of the packaged dataset ``name`` (``"foon-111"``)."""
+    if name not in DATASET_NAMES:
+        raise FoonValueError(f"no dataset named {name!r}; foonql ships {', '.join(DATASET_NAMES)}")
+    return data_path(DATASETS, name)
+
+
+def _dataset_named(spec: str | os.PathLike) -> str | None:
+    """``spec`` as a dataset name: a packaged dataset's name that is not also an existing path."""
+    text = os.fspath(spec)
+    return text if text in DATASET_NAMES and not Path(text).exists() else None
+
+
+def open_kb(spec: str | os.PathLike | None = None) -> KnowledgeBase:
+    """Open a knowledge base: in memory (None), a folder, ``http(s)://...``, or a dataset's name.
+
+    A packaged dataset's name (``"foon-111"``) opens it read-only in memory
+    (:func:`open_dataset`), unless a file or folder of that name exists here:
+    write ``./foon-111`` for a folder of that name.
+    """
+    name = None if spec is None else _dataset_named(spec)
+    return open_dataset(name) if name else open_store(spec)
+
+
+def open_dataset(name: str) -> KnowledgeBase:
+    """The packaged dataset ``name`` merged, read-only in memory, loaded in bulk from its dump."""
+    dump = data_path(DATASETS, f"{dataset_dir(name).name}.nt.gz")
+    kb = open_store()
+    kb.load_ntriples(gzip.decompress(dump.read_bytes()))
+    kb.location, kb.read_only = name, True
+    return kb
+
+
+def write_dataset_dump(name: str, path: str | os.PathLike | None = None) -> Path:
+    """Merge the dataset's files afresh and write the dump :func:`open_dataset` reads.
+
+    The dump is the store's N-Triples, sorted, gzipped without a time stamp, so
+    the same files always give the same bytes. Returns the path written.
+    """
+    kb = open_store()
+    load(kb, [dataset_dir(name)], show_progress=False)
+    lines = sorted(kb.graph.serialize(format="ox-ntriples").splitlines())
+    target = Path(path) if path else data_path(DATASETS) / f"{name}.nt.gz"
+    target.write_bytes(gzip.compress(("\n".join(lines) + "\n").encode(), compresslevel=9, mtime=0))
+    return target
 
 
 def read_subgraphs(paths: Iterable[str | os.PathLike], *, show_progress: bool | None = None) -> list[Subgraph]:
@@ -48,7 +109,7 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
     Every file is read before the store is touched, so a broken file leaves
     the knowledge base exactly as it was.
     """
-    paths = [Path(path) for path in paths]
+    paths = [dataset_dir(name) if (name := _dataset_named(path)) else Path(path) for path in paths]
     rdf_files = [path for path in paths if path.is_file() and rdf_format_of(path)]
     foon_paths = [path for path in paths if path not in rdf_files]
     batch = FoonNetwork()
@@ -66,7 +127,7 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
 def default_kb() -> KnowledgeBase:
     """A fresh in-memory knowledge base holding the embedded recipes."""
     kb = open_kb()
-    load(kb, [RECIPES], show_progress=False)
+    load(kb, [recipes_dir()], show_progress=False)
     return kb
 
 

@@ -10,7 +10,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "foonql"
 
 # what each layer may import from foonql, besides itself and the shared leaves
-LEAVES = {"errors", "progress"}
+LEAVES = {"errors", "progress", "data"}
 ALLOWED = {
     "model": set(),
     "formats": {"model"},

@@ -19,12 +19,13 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
+from foonql.data import ONTOLOGY, data_path
 from foonql.errors import FoonValueError
 from foonql.model import normalize_label
 
 __all__ = ["UTENSILS_FILE", "KINDS", "UtensilRule", "read_utensil_rule", "utensil_rule", "object_kind"]
 
-UTENSILS_FILE = Path(__file__).resolve().parents[2] / "ontology" / "utensils.txt"
+UTENSILS_FILE = data_path(ONTOLOGY, "utensils.txt")
 KINDS = ("utensil", "ingredient")
 
 

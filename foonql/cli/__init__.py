@@ -33,7 +33,7 @@ COMMAND_MODULES = (
 # (a command missing here still works: every module is then imported).
 COMMAND_HOMES = {
     "load": "foonql.cli._load", "stats": "foonql.cli._load", "export": "foonql.cli._load",
-    "validate": "foonql.cli._load", "check": "foonql.cli._check", "motion": "foonql.cli._motion",
+    "validate": "foonql.cli._load", "datasets": "foonql.cli._load", "check": "foonql.cli._check", "motion": "foonql.cli._motion",
     "analyse": "foonql.cli._analyse", "analyze": "foonql.cli._analyse", "draw": "foonql.cli._draw",
     "normalize": "foonql.cli._normalize", "duplicates": "foonql.cli._normalize", "run": "foonql.cli._run",
     "test": "foonql.cli._test", "simulate": "foonql.cli._simulate", "tui": "foonql.cli._tui",

@@ -62,6 +62,15 @@ def _run_validate(args: argparse.Namespace) -> int:
     return 1 if violations else 0
 
 
+def _run_datasets(args: argparse.Namespace) -> int:
+    for name in knowledge.DATASET_NAMES:
+        if args.rebuild:
+            print(f"wrote {knowledge.write_dataset_dump(name)}")
+        else:
+            print(f"{name:10} {knowledge.dataset_dir(name)}")
+    return 0
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     load = subparsers.add_parser("load", help="merge FOON files or folders into a knowledge base")
     load.add_argument("paths", nargs="+", metavar="PATH", help="FOON .txt/.json files, folders, or .ttl/.nt/.jsonld")
@@ -83,3 +92,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     validate = subparsers.add_parser("validate", help="check the knowledge base against the SHACL shapes")
     add_kb_option(validate)
     validate.set_defaults(func=_run_validate)
+
+    datasets = subparsers.add_parser("datasets", help="list the datasets packaged with foonql (--kb NAME opens one)")
+    datasets.add_argument("--rebuild", action="store_true",
+                          help="maintainers: merge each dataset's files afresh and rewrite its packaged dump")
+    datasets.set_defaults(func=_run_datasets)

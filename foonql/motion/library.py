@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
 
+from foonql.data import MOTIONS, data_path
 from foonql.errors import MotionError
 from foonql.model import normalize_label
 from foonql.motion.demonstrations import (
@@ -61,9 +62,9 @@ FRAME = ("table frame: origin on the table top, x away from the robot along the 
 
 
 def motions_dir() -> Path:
-    """The library folder: ``$FOONQL_MOTIONS``, else ``motions/`` at the repository root."""
+    """The library folder: ``$FOONQL_MOTIONS``, else the packaged ``motions/``."""
     configured = os.environ.get(MOTIONS_ENV)
-    return Path(configured) if configured else Path(__file__).resolve().parents[2] / "motions"
+    return Path(configured) if configured else data_path(MOTIONS)
 
 
 @dataclass(frozen=True)

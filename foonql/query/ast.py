@@ -272,9 +272,13 @@ Condition: TypeAlias = FieldTest | HasTest | Not | And | Or
 
 @dataclass(frozen=True, slots=True)
 class Load(Node):
-    """``LOAD "path", ... ;``: files or folders to merge into the knowledge base."""
+    """``LOAD "path", ... ;``: files or folders to merge into the knowledge base.
+
+    ``LOAD DATASET "foon-111" ;`` names packaged datasets instead (``dataset`` is True).
+    """
 
     paths: tuple[str, ...]
+    dataset: bool = False
 
 
 @dataclass(frozen=True, slots=True)

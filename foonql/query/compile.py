@@ -29,6 +29,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from foonql import kb as knowledge
 from foonql.analysis.plots import check_figure_path
 from foonql.errors import CompileError, FoonFormatError, FoonqlError, MotionError, Span
 from foonql.formats import parse_foon, parse_foon_json
@@ -36,6 +37,7 @@ from foonql.model import FunctionalUnit, ObjectNode, State, normalize_label
 from foonql.motion import DEGREES, default_library
 from foonql.motion.generate import check_constraints
 from foonql.query import ast, plan
+from foonql.query.grammar import quote_string
 from foonql.query.resolve import matches
 from foonql.rdf.sparql_kind import sparql_is_update
 
@@ -184,7 +186,13 @@ class _Compiler:
     # -- statements -------------------------------------------------------------
 
     def load(self, node: ast.Load) -> plan.LoadOp:
-        return plan.LoadOp(node, tuple(self.path(path, node, must_exist=True) for path in node.paths))
+        if not node.dataset:
+            return plan.LoadOp(node, tuple(self.path(path, node, must_exist=True) for path in node.paths))
+        unknown = [name for name in node.paths if name not in knowledge.DATASET_NAMES]
+        if unknown:
+            raise self.error(f"no dataset named {quote_string(unknown[0])}; foonql ships "
+                             f"{', '.join(map(quote_string, knowledge.DATASET_NAMES))}", node)
+        return plan.LoadOp(node, tuple(knowledge.dataset_dir(name) for name in node.paths))
 
     def define_kitchen(self, node: ast.DefineKitchen) -> plan.KitchenOp:
         return plan.KitchenOp(node, node.name, self.new_kitchen(node.name, self.kitchen_nodes(node.value)))

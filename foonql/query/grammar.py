@@ -134,7 +134,7 @@ STATEMENT = "a statement"
 """What the grammar expects where a statement may start (the name of that element)."""
 
 _CLAUSE_WORDS = (
-    "AT", "AVOIDS", "BOTTOM", "BY", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
+    "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
     "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PLOT", "RATE", "SEED",
     "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE",
 )
@@ -158,7 +158,7 @@ def _keywords(words: tuple[str, ...]) -> tuple[pp.CaselessKeyword, ...]:
     STATS, SPARQL, GENERATE, ASSERT,
 ) = _keywords(STATEMENT_KEYWORDS)
 (
-    AT, AVOIDS, BOTTOM, BY, FOUND, FRAMES, FROM, GIVEN, HAS, LAMBDA, LEVEL, LIMIT, MOTION,
+    AT, AVOIDS, BOTTOM, BY, DATASET, FOUND, FRAMES, FROM, GIVEN, HAS, LAMBDA, LEVEL, LIMIT, MOTION,
     NOT, OBJECT, OBJECTS, OF, PLOT, RATE, SEED, SUCCESS, TO, TOP, UNITS, USES, USING, WHERE,
 ) = _keywords(_CLAUSE_WORDS)
 
@@ -613,10 +613,10 @@ def _statement(expr: pp.ParserElement, build: Callable[[pp.ParseResults, Span], 
     return _Node(expr, build).set_name(description)
 
 
-# load ::= "LOAD" string ( "," string )* ";"
+# load ::= "LOAD" "DATASET"? string ( "," string )* ";"
 load = _statement(
-    LOAD - _comma_list(string_literal("paths*")) - _punctuation(";", "`,` or `;`"),
-    lambda t, span: ast.Load(tuple(t["paths"]), span=span),
+    LOAD - pp.Opt(DATASET("dataset")) - _comma_list(string_literal("paths*")) - _punctuation(";", "`,` or `;`"),
+    lambda t, span: ast.Load(tuple(t["paths"]), "dataset" in t, span=span),
     "a LOAD statement",
 )
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from functools import cache
+from importlib.resources import files
 from pathlib import Path
 
 import pyoxigraph as ox
@@ -27,7 +28,7 @@ from foonql.rdf.namespace import PREFIXES
 
 __all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
 
-_QUERIES = Path(__file__).parent / "queries"
+_QUERIES = Path(str(files(__package__) / "queries"))
 
 
 @cache
@@ -74,13 +75,14 @@ class KnowledgeBase:
     """A FOON knowledge base over an rdflib graph.
 
     Use :func:`open_kb` to make one. ``location`` says where it lives;
-    ``writable`` is False for a knowledge base opened read-only.
+    ``read_only`` is True for one that refuses every update (a packaged dataset).
     """
 
-    def __init__(self, graph: rdflib.Graph, location: str, kind: str):
+    def __init__(self, graph: rdflib.Graph, location: str, kind: str, *, read_only: bool = False):
         self.graph = graph
         self.location = location
         self.kind = kind
+        self.read_only = read_only
         self.generation = 0
         self._network: FoonNetwork | None = None
         self._network_generation = -1
@@ -120,6 +122,9 @@ class KnowledgeBase:
 
     def update(self, sparql: str) -> None:
         """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+        if self.read_only:
+            raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
+                             f"(foonql load {self.location} --kb DIR)")
         text = _prefix_block() + sparql
         try:
             if self.kind == "remote":
@@ -128,6 +133,16 @@ class KnowledgeBase:
                 self.graph.update(text, initNs=PREFIXES)
         except Exception as error:
             raise StoreError(f"update failed on {self.location}: {error}") from error
+        self.changed()
+
+    def load_ntriples(self, data: bytes) -> None:
+        """Add N-Triples ``data`` to the default graph in one transaction (Oxigraph's native parser)."""
+        if self.kind == "remote":
+            raise StoreError(f"cannot bulk-load into the remote endpoint {self.location}")
+        try:
+            self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
+        except (SyntaxError, ValueError, OSError) as error:
+            raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
         self.changed()
 
     def changed(self) -> None:

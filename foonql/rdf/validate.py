@@ -9,11 +9,12 @@ import rdflib
 from pyshacl import validate as shacl_validate
 from rdflib.namespace import SH
 
+from foonql.data import ONTOLOGY, data_path
 from foonql.rdf.store import KnowledgeBase
 
 __all__ = ["SHAPES", "ShapeResult", "validate_kb"]
 
-SHAPES = Path(__file__).resolve().parents[2] / "ontology" / "foon-shapes.ttl"
+SHAPES = data_path(ONTOLOGY, "foon-shapes.ttl")
 
 
 @dataclass(frozen=True, slots=True)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import warnings
 from dataclasses import dataclass, field
+from importlib.resources import files
 from pathlib import Path
 
 from foonql.errors import SimulationError
@@ -27,7 +28,7 @@ __all__ = [
     "DEFAULT_SHAPES_PATH",
 ]
 
-DEFAULT_SHAPES_PATH = Path(__file__).with_name("shapes.json")
+DEFAULT_SHAPES_PATH = Path(str(files(__package__) / "shapes.json"))
 ROLES = ("container", "surface", "utensil", "ingredient", "pourable")
 KINDS = ("box", "sphere", "cylinder", "round_container", "box_container", "spoon", "spheres")
 

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-from collections import Counter
 
 import pytest
-from tests.conftest import REFERENCE, foon111_files
+from tests.conftest import foon111_files
 from tests.formats.foon_compare import assert_same_subgraph
 
 from foonql.formats import generate_foon, generate_foon_json, parse_foon, parse_foon_json, read_foon
-
-MERGED = "FOON-111-merged-by-fga-6e1b1b2.txt"
-
 
 @pytest.fixture(scope="module")
 def foon111(foon111_dir) -> list:
@@ -89,21 +85,3 @@ def test_json_round_trip_keeps_every_field_of_all_111_files(foon111):
         again = parse_foon_json(generate_foon_json(subgraph), subgraph.name + ".json")
         assert_same_subgraph(subgraph, again)
         assert parse_foon_json(generate_foon_json(subgraph, as_text=False)).units == subgraph.units
-
-
-def test_reads_the_reference_merged_file(foon111_dir):
-    merged = read_foon(REFERENCE / MERGED)
-    assert len(merged.units) == 2211
-    assert len({unit.key(3) for unit in merged.units}) == 2211
-    assert len({unit.key(1) for unit in merged.units}) == 1924
-    assert merged.comments == ("Date created:\t12.12.2026",)
-    assert all("unusual time" in warning for warning in merged.warnings)
-
-
-def test_merged_times_in_one_field_match_the_two_field_times_of_the_dataset(foon111):
-    merged = read_foon(REFERENCE / MERGED)
-    read = Counter((unit.motion.motion_type, unit.motion.start, unit.motion.end)
-                   for subgraph in foon111 for unit in subgraph.units)
-    times = Counter((unit.motion.motion_type, unit.motion.start, unit.motion.end) for unit in merged.units)
-    assert not times - read
-    assert times[("attach", "Assumed", "Assumed")] > 0

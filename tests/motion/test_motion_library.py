@@ -25,9 +25,9 @@ def test_the_library_holds_a_model_per_demonstrated_type():
         assert np.all(model.explained >= 0.95)
 
 
-def test_the_default_folder_is_the_repositorys_motions(monkeypatch, tmp_path):
+def test_the_default_folder_is_the_packaged_motions(monkeypatch, tmp_path):
     monkeypatch.delenv("FOONQL_MOTIONS", raising=False)
-    assert motions_dir() == LIBRARY
+    assert motions_dir().resolve() == LIBRARY
     monkeypatch.setenv("FOONQL_MOTIONS", str(tmp_path))
     assert motions_dir() == tmp_path
 

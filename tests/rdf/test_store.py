@@ -10,7 +10,7 @@ from foonql.errors import StoreError
 from foonql.kb import load, stats
 from foonql.rdf import FOON, open_kb
 from foonql.rdf.validate import validate_kb
-from tests.conftest import ROOT
+from foonql.data import data_path
 
 
 def test_a_folder_store_persists_between_openings(tmp_path, recipes_dir):
@@ -53,7 +53,7 @@ def test_stats_of_foon111(foon111_kb):
 
 
 def test_the_namespace_and_the_ontology_agree():
-    ontology = rdflib.Graph().parse(ROOT / "ontology" / "foon.ttl")
+    ontology = rdflib.Graph().parse(data_path("ontology", "foon.ttl"))
     defined = {str(s) for s in ontology.subjects() if str(s).startswith(str(FOON._NS))}
     assert defined == {str(FOON._NS[name]) for name in FOON.__annotations__}
     for term in defined:
