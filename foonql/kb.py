@@ -11,14 +11,22 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
+from foonql.choices import EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
 from foonql.errors import FoonValueError
-from foonql.formats import iter_foon_files, read_subgraph, write_foon, write_foon_json
+from foonql.formats import (
+    generate_foon,
+    generate_foon_json,
+    iter_foon_files,
+    read_subgraph,
+    write_foon,
+    write_foon_json,
+)
 from foonql.model import FoonNetwork, Subgraph
 from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
-from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, read_rdf
+from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, rdf_text, read_rdf
 from foonql.rdf.merge import SourceInfo, merge_units
 
 __all__ = [
@@ -34,9 +42,9 @@ __all__ = [
     "load",
     "stats",
     "export",
+    "export_text",
 ]
 
-EXPORT_FORMATS = (*RDF_FORMATS, "foon", "json")
 DATASET_NAMES = ("foon-111",)
 """The named datasets packaged with foonql (``datasets/<name>/`` and its dump ``<name>.nt.gz``)."""
 
@@ -159,3 +167,14 @@ def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
         write_foon_json(kb.network(), path)
     else:
         raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")
+
+
+def export_text(kb: KnowledgeBase, fmt: str) -> str:
+    """The knowledge base as the text :func:`export` writes in ``fmt``."""
+    if fmt in RDF_FORMATS:
+        return rdf_text(kb, fmt)
+    if fmt == "foon":
+        return "".join(line + "\n" for line in generate_foon(kb.network()))
+    if fmt == "json":
+        return generate_foon_json(kb.network())
+    raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")

@@ -41,6 +41,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from foonql.analysis.projection import adjacency_matrix, projection
+from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES
 from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -55,8 +56,8 @@ __all__ = [
     "centrality",
 ]
 
-MEASURES = ("degree", "eigenvector", "katz")
-DIRECTIONS = ("undirected", "in", "out")
+MEASURES = CENTRALITY_MEASURES
+DIRECTIONS = CENTRALITY_DIRECTIONS
 KATZ_FRACTION = 0.5
 _DENSE_BELOW = 64
 _ZERO = 1e-12

@@ -26,12 +26,13 @@ from pathlib import Path
 import networkx as nx
 
 from foonql.analysis.plots import check_figure_path, new_figure, save_figure
+from foonql.choices import MAX_DRAWN_UNITS
 from foonql.errors import FoonValueError
 from foonql.model import FunctionalUnit, normalize_label
 
 __all__ = ["MAX_UNITS", "unit_graph", "select_units", "layered_layout", "draw_units"]
 
-MAX_UNITS = 120
+MAX_UNITS = MAX_DRAWN_UNITS
 _OBJECT_COLOUR = "#b7e4a7"
 _MOTION_COLOUR = "#f4a6a6"
 _GOAL_EDGE = "#1b5e20"

@@ -22,13 +22,13 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
+from foonql.choices import FREQUENCY_COUNTS, FREQUENCY_KINDS
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = ["FREQUENCY_KINDS", "COUNTS", "frequency"]
 
-FREQUENCY_KINDS = ("motions", "objects", "states")
-COUNTS = ("units", "occurrences")
+COUNTS = FREQUENCY_COUNTS
 
 
 def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,

@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+import traceback
+import warnings
 
 from foonql.errors import FoonqlError
 
@@ -58,14 +61,41 @@ def _command_of(argv: list[str]) -> str | None:
     return next((word for word in argv if not word.startswith("-")), None)
 
 
+DEBUG_ENV = "FOONQL_DEBUG"
+"""Set to 1 to see the traceback of an unexpected error instead of its one line."""
+
+
+def show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Print a Python warning as one plain line, ``warning: ...``, without its source line."""
+    print(f"warning: {message}", file=sys.stderr if file is None else file)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit code (also used as the console script)."""
+    """Run the command line; return the exit code (also used as the console script).
+
+    Every failure ends in one line on standard error: foonql's own errors as
+    they read, a failing file operation with its path, anything else as an
+    internal error (``FOONQL_DEBUG=1`` shows its traceback).
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
     args = build_parser(_command_of(argv)).parse_args(argv)
-    try:
-        return int(args.func(args) or 0)
-    except FoonqlError as error:
-        print(f"foonql: {error}", file=sys.stderr)
+    with warnings.catch_warnings():
+        warnings.showwarning = show_warning
+        try:
+            return int(args.func(args) or 0)
+        except FoonqlError as error:
+            print(f"foonql: {error}", file=sys.stderr)
+        except BrokenPipeError:
+            return 0
+        except KeyboardInterrupt:
+            print("foonql: interrupted", file=sys.stderr)
+            return 130
+        except OSError as error:
+            where = f"{error.filename}: " if error.filename else ""
+            print(f"foonql: {where}{error.strerror or error}", file=sys.stderr)
+        except Exception as error:  # a bug: say so in one line, keep the traceback for FOONQL_DEBUG
+            if os.environ.get(DEBUG_ENV):
+                traceback.print_exc()
+            print(f"foonql: internal error ({type(error).__name__}: {error}); "
+                  f"set {DEBUG_ENV}=1 to see where, and please report it", file=sys.stderr)
         return 1
-    except BrokenPipeError:
-        return 0

@@ -8,23 +8,16 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 
-from foonql.analysis import (
-    COUNTS,
-    DIRECTIONS,
-    FREQUENCY_KINDS,
-    MEASURES,
-    CentralityRow,
-    centrality,
-    frequency,
-    plot_centrality,
-    plot_frequency,
-    projection,
-    projection_summary,
-    write_projection,
-)
+from typing import TYPE_CHECKING
+
+from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES, FREQUENCY_COUNTS, FREQUENCY_KINDS
 from foonql.cli._load import add_kb_option, open_kb_from_args
+from foonql.cli._paths import output_file
 from foonql.errors import FoonValueError
-from foonql.kb import KnowledgeBase
+
+if TYPE_CHECKING:
+    from foonql.analysis import CentralityRow
+    from foonql.kb import KnowledgeBase
 
 __all__ = ["register", "run_analyse"]
 
@@ -47,18 +40,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--top", type=int, default=10, metavar="N", help="the N first rows (default 10)")
     parser.add_argument("--bottom", type=int, default=None, metavar="N",
                         help="centrality: also the N last rows (default: as many as --top; 0 for none)")
-    parser.add_argument("--measure", choices=(*MEASURES, "all"), default="all",
+    parser.add_argument("--measure", choices=(*CENTRALITY_MEASURES, "all"), default="all",
                         help="centrality measure (default: all three)")
-    parser.add_argument("--direction", choices=DIRECTIONS, default="undirected",
+    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default="undirected",
                         help="centrality: which edges count (default undirected, as in the paper)")
     parser.add_argument("--of", choices=FREQUENCY_KINDS, default=None,
                         help="frequency: of motions (default), objects or states")
-    parser.add_argument("--count", choices=COUNTS, default="units",
+    parser.add_argument("--count", choices=FREQUENCY_COUNTS, default="units",
                         help="frequency: count merged units (default) or every annotated occurrence")
     parser.add_argument("--format", choices=("text", "json", "csv"), default="text")
-    parser.add_argument("--plot", metavar="FILE.png|FILE.svg", default=None,
+    parser.add_argument("--plot", type=output_file, metavar="FILE.png|FILE.svg", default=None,
                         help="centrality, frequency: also draw a chart to this file")
-    parser.add_argument("-o", "--output", metavar="FILE.npz", default=None,
+    parser.add_argument("-o", "--output", type=output_file, metavar="FILE.npz", default=None,
                         help="projection: write the adjacency matrix (scipy.sparse .npz) and FILE.nodes.csv")
     parser.set_defaults(func=run_analyse)
 
@@ -86,9 +79,19 @@ def run_analyse(args: argparse.Namespace) -> int:
 
 
 def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
+    from foonql.analysis import (
+        centrality,
+        frequency,
+        plot_centrality,
+        plot_frequency,
+        projection,
+        projection_summary,
+        write_projection,
+    )
+
     level = args.level or 1
     if args.view == "centrality":
-        measures = MEASURES if args.measure == "all" else (args.measure,)
+        measures = CENTRALITY_MEASURES if args.measure == "all" else (args.measure,)
         bottom = args.top if args.bottom is None else args.bottom
         rows = [row for measure in measures
                 for row in centrality(kb, measure, level, args.top, bottom, args.direction)]

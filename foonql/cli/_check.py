@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from foonql.formats import check_foon, iter_foon_files
+from foonql.wording import counted
 
 __all__ = ["register", "run_check"]
 
@@ -22,12 +22,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.set_defaults(func=run_check)
 
 
-def _plural(count: int, word: str) -> str:
-    return f"{count} {word}{'' if count == 1 else 's'}"
-
-
 def run_check(args: argparse.Namespace) -> int:
     """Check every file named by ``args.paths``; return 1 if any has an error, else 0."""
+    from foonql.formats import check_foon, iter_foon_files
+
     files = list(iter_foon_files(args.paths))
     if not files:
         print("no FOON files (.txt or .json) found in " + ", ".join(args.paths))
@@ -44,6 +42,6 @@ def run_check(args: argparse.Namespace) -> int:
         error_count += len(errors)
         warning_count += len(warnings)
         broken += bool(errors)
-    print(f"checked {_plural(len(files), 'file')}: {_plural(error_count, 'error')} in "
-          f"{_plural(broken, 'file')}, {_plural(warning_count, 'warning')}")
+    print(f"checked {counted(len(files), 'file')}: {counted(error_count, 'error')} in "
+          f"{counted(broken, 'file')}, {counted(warning_count, 'warning')}")
     return 1 if error_count else 0

@@ -6,11 +6,16 @@ import argparse
 import difflib
 from pathlib import Path
 
-from foonql.analysis import MAX_UNITS, draw_units, select_units
+from typing import TYPE_CHECKING
+
+from foonql.choices import MAX_DRAWN_UNITS
 from foonql.cli._load import add_kb_option, open_kb_from_args
+from foonql.cli._paths import output_file
 from foonql.errors import FoonValueError
-from foonql.formats import read_subgraph
-from foonql.model import FunctionalUnit
+from foonql.wording import counted
+
+if TYPE_CHECKING:
+    from foonql.model import FunctionalUnit
 
 __all__ = ["register", "run_draw", "parse_positions"]
 
@@ -27,14 +32,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("source", nargs="?", default=None, metavar="SOURCE",
                         help="a FOON file, or a source name in the knowledge base (see foonql stats)")
     add_kb_option(parser)
-    parser.add_argument("-o", "--output", required=True, metavar="FILE.png|FILE.svg")
+    parser.add_argument("-o", "--output", type=output_file, required=True, metavar="FILE.png|FILE.svg")
     parser.add_argument("--units", type=parse_positions, default=None, metavar="1-3,7",
                         help="only the units at these 1-based positions (in file or knowledge-base order)")
     parser.add_argument("--motion", default=None, help="only units with this motion type")
     parser.add_argument("--object", default=None, help="only units with this object among inputs or outputs")
     parser.add_argument("--title", default=None, help="a title (default: the source)")
-    parser.add_argument("--max-units", type=int, default=MAX_UNITS, metavar="N",
-                        help=f"refuse to draw more than N units (default {MAX_UNITS})")
+    parser.add_argument("--max-units", type=int, default=MAX_DRAWN_UNITS, metavar="N",
+                        help=f"refuse to draw more than N units (default {MAX_DRAWN_UNITS})")
     parser.set_defaults(func=run_draw)
 
 
@@ -51,6 +56,8 @@ def parse_positions(text: str) -> frozenset[int]:
 
 
 def _units_of(args: argparse.Namespace) -> list[FunctionalUnit]:
+    from foonql.formats import read_subgraph
+
     if args.source is not None and Path(args.source).is_file():
         return list(read_subgraph(args.source).units)
     with open_kb_from_args(args) as kb:
@@ -67,8 +74,10 @@ def _units_of(args: argparse.Namespace) -> list[FunctionalUnit]:
 
 def run_draw(args: argparse.Namespace) -> int:
     """Draw the selected units to ``args.output``."""
+    from foonql.analysis import draw_units, select_units
+
     units = select_units(_units_of(args), motion=args.motion, object=args.object, positions=args.units)
     title = args.title if args.title is not None else (args.source or "")
     path = draw_units(units, args.output, title=title or None, max_units=args.max_units)
-    print(f"drew {len(units)} units to {path}")
+    print(f"drew {counted(len(units), 'unit')} to {path}")
     return 0

@@ -4,8 +4,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
 
-from foonql import kb as knowledge
+from foonql.choices import EXPORT_FORMATS, EXPORT_SUFFIXES
+from foonql.cli._paths import STDOUT, output_file_or_stdout
+from foonql.errors import FoonValueError
+from foonql.wording import counted
+
+if TYPE_CHECKING:
+    from foonql.kb import KnowledgeBase
 
 __all__ = ["register", "add_kb_option", "open_kb_from_args"]
 
@@ -19,21 +28,27 @@ def add_kb_option(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def open_kb_from_args(args: argparse.Namespace) -> knowledge.KnowledgeBase:
+def open_kb_from_args(args: argparse.Namespace) -> KnowledgeBase:
     """The knowledge base ``--kb`` names, or the embedded recipes in memory."""
+    from foonql import kb as knowledge
+
     return knowledge.default_kb() if args.kb is None else knowledge.open_kb(args.kb)
 
 
 def _run_load(args: argparse.Namespace) -> int:
+    from foonql import kb as knowledge
+
     with knowledge.open_kb(args.kb) as kb:
         report = knowledge.load(kb, args.paths)
-        print(f"{report.units_read} units read from {report.sources} sources: "
+        print(f"{counted(report.units_read, 'unit')} read from {counted(report.sources, 'source')}: "
               f"{report.units_added} new, {report.units_known} already known; "
-              f"{report.nodes_added} new object nodes; {kb.unit_count()} units in {kb.location}")
+              f"{counted(report.nodes_added, 'new object node')}; {counted(kb.unit_count(), 'unit')} in {kb.location}")
     return 0
 
 
 def _run_stats(args: argparse.Namespace) -> int:
+    from foonql import kb as knowledge
+
     with open_kb_from_args(args) as kb:
         counts = knowledge.stats(kb)
     if args.format == "json":
@@ -44,9 +59,36 @@ def _run_stats(args: argparse.Namespace) -> int:
     return 0
 
 
+def export_format(fmt: str | None, output: Path | str) -> str:
+    """The format to export to ``output`` in: ``fmt``, else the one its suffix names.
+
+    A suffix naming another format than ``fmt`` is refused; standard output
+    without ``fmt`` is Turtle.
+    """
+    suffix = "" if output == STDOUT else Path(output).suffix.lower()
+    implied = EXPORT_SUFFIXES.get(suffix)
+    if fmt is not None:
+        if implied is not None and implied != fmt:
+            raise FoonValueError(f"--format {fmt} contradicts the suffix of {output}, which stands for {implied}")
+        return fmt
+    if output == STDOUT:
+        return "turtle"
+    if implied is None:
+        known = ", ".join(f"{name} {fmt}" for name, fmt in EXPORT_SUFFIXES.items())
+        raise FoonValueError(f"cannot tell the format of {output} from its suffix ({known}); give --format")
+    return implied
+
+
 def _run_export(args: argparse.Namespace) -> int:
+    from foonql import kb as knowledge
+
+    fmt = export_format(args.format, args.output)
     with open_kb_from_args(args) as kb:
-        knowledge.export(kb, args.format, args.output)
+        if args.output == STDOUT:
+            sys.stdout.write(knowledge.export_text(kb, fmt))
+        else:
+            knowledge.export(kb, fmt, args.output)
+            print(f"wrote {args.output} ({fmt}{'' if args.format else ', from its suffix'})", file=sys.stderr)
     return 0
 
 
@@ -58,11 +100,13 @@ def _run_validate(args: argparse.Namespace) -> int:
     for result in results:
         print(f"{result.severity.lower()}: {result.focus}: {result.message}")
     violations = sum(result.severity == "Violation" for result in results)
-    print(f"{violations} violations, {len(results) - violations} warnings")
+    print(f"{counted(violations, 'violation')}, {counted(len(results) - violations, 'warning')}")
     return 1 if violations else 0
 
 
 def _run_datasets(args: argparse.Namespace) -> int:
+    from foonql import kb as knowledge
+
     for name in knowledge.DATASET_NAMES:
         if args.rebuild:
             print(f"wrote {knowledge.write_dataset_dump(name)}")
@@ -85,8 +129,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     export = subparsers.add_parser("export", help="write the knowledge base as RDF, FOON text or JSON")
     add_kb_option(export)
-    export.add_argument("--format", choices=knowledge.EXPORT_FORMATS, default="turtle")
-    export.add_argument("-o", "--output", required=True, metavar="FILE")
+    export.add_argument("--format", choices=EXPORT_FORMATS, default=None,
+                        help="default: the one the suffix of -o names (.ttl .nt .jsonld .txt .json)")
+    export.add_argument("-o", "--output", required=True, type=output_file_or_stdout, metavar="FILE",
+                        help="the file to write; - writes to standard output")
     export.set_defaults(func=_run_export)
 
     validate = subparsers.add_parser("validate", help="check the knowledge base against the SHACL shapes")

@@ -8,11 +8,14 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
+from foonql.cli._paths import output_file
 from foonql.errors import MotionError
-from foonql.motion import DEGREES, MOTION_SPECS, MotionModel, load_library, motions_dir
-from foonql.motion.generate import generate_trajectory
-from foonql.motion.library import refit_motion, regenerate_motion
-from foonql.motion.trajectory import format_csv, write_csv
+from foonql.wording import counted
+
+if TYPE_CHECKING:
+    from foonql.motion import MotionModel
 
 __all__ = ["register", "parse_at", "run_list", "run_fit", "run_generate", "run_regenerate"]
 
@@ -56,9 +59,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                           help="constrain degrees at time step T (metres, radians); repeatable")
     generate.add_argument("--lambda", dest="lam", type=float, default=1e-6, metavar="L",
                           help="weight of the demonstrations' prior (default 1e-6)")
-    generate.add_argument("-o", "--output", type=Path, default=None, metavar="FILE.csv",
+    generate.add_argument("-o", "--output", type=output_file, default=None, metavar="FILE.csv",
                           help="write the CSV here (default: standard output)")
-    generate.add_argument("--plot", type=Path, default=None, metavar="FILE.png",
+    generate.add_argument("--plot", type=output_file, default=None, metavar="FILE.png",
                           help="draw the demonstrations, the mean and the trajectory")
     generate.set_defaults(func=run_generate)
 
@@ -90,17 +93,23 @@ def parse_at(text: str) -> tuple[int, dict[str, float]]:
 
 
 def _directory(args: argparse.Namespace) -> Path:
+    from foonql.motion import motions_dir
+
     return motions_dir() if args.motions is None else args.motions
 
 
 def _describe(model: MotionModel) -> str:
+    from foonql.motion import DEGREES
+
     harmonics = " ".join(f"{name}:{m}" for name, m in zip(DEGREES, model.n_harmonics.tolist()))
-    return (f"{model.motion_type}: T={model.length}, {model.n_trials} trials, M {harmonics}, "
+    return (f"{model.motion_type}: T={model.length}, {counted(model.n_trials, 'trial')}, M {harmonics}, "
             f"explained {model.explained.min():.1%}-{model.explained.max():.1%}")
 
 
 def run_list(args: argparse.Namespace) -> int:
     """Print one line per model of the library."""
+    from foonql.motion import load_library
+
     for model in load_library(_directory(args)):
         aliases = f" (also {', '.join(model.aliases)})" if model.aliases else ""
         print(_describe(model) + aliases)
@@ -123,6 +132,9 @@ def _each(types: Sequence[str], work: Callable[[str], MotionModel], verb: str) -
 
 def run_fit(args: argparse.Namespace) -> int:
     """Refit the named types (or all) from their stored demonstrations."""
+    from foonql.motion import load_library
+    from foonql.motion.library import refit_motion
+
     directory = _directory(args)
     if args.all == bool(args.types):
         raise MotionError("Name the motion types to fit, or give --all (not both).")
@@ -141,6 +153,9 @@ def run_fit(args: argparse.Namespace) -> int:
 
 def run_regenerate(args: argparse.Namespace) -> int:
     """Remake demonstrations and models of the named types (default: all demonstrated types)."""
+    from foonql.motion import MOTION_SPECS
+    from foonql.motion.library import regenerate_motion
+
     unknown = [name for name in args.types if name not in MOTION_SPECS]
     if unknown:
         raise MotionError(f"No demonstration generator for {', '.join(map(repr, unknown))}; "
@@ -152,6 +167,10 @@ def run_regenerate(args: argparse.Namespace) -> int:
 
 def run_generate(args: argparse.Namespace) -> int:
     """Generate one trajectory; write its CSV (and optionally a plot)."""
+    from foonql.motion import load_library
+    from foonql.motion.generate import generate_trajectory
+    from foonql.motion.trajectory import format_csv, write_csv
+
     model = load_library(_directory(args)).lookup(args.type)
     constraints: dict[int, dict[str, float]] = {}
     for t, pose in args.at:
@@ -161,7 +180,7 @@ def run_generate(args: argparse.Namespace) -> int:
         sys.stdout.write(format_csv(trajectory))
     else:
         write_csv(trajectory, args.output)
-        print(f"wrote {args.output} ({len(trajectory)} steps of {model.motion_type})")
+        print(f"wrote {args.output} ({counted(len(trajectory), 'step')} of {model.motion_type})")
     if args.plot is not None:
         from foonql.motion.plot import plot_generation  # matplotlib only when a plot is asked for
 

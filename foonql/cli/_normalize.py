@@ -8,21 +8,13 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
+from foonql.cli._paths import output_file, output_folder
 from foonql.errors import FoonValueError
-from foonql.normalize import (
-    INDEX_FILE,
-    RECORDS_FILE,
-    DuplicateReport,
-    LabelIndex,
-    build_index,
-    find_duplicates,
-    generate_proposals,
-    normalize_files,
-    open_wordnet,
-    read_aliases,
-    read_index,
-    read_inputs,
-)
+from foonql.wording import counted
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from foonql.normalize import DuplicateReport, LabelIndex
 
 __all__ = ["register", "run_normalize", "run_duplicates"]
 
@@ -45,12 +37,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "(every change). The sources are never written.",
     )
     normalize.add_argument("paths", nargs="+", metavar="SRC", help="FOON files, or folders of .txt/.json files")
-    normalize.add_argument("-o", "--output", required=True, metavar="DIR", type=Path,
+    normalize.add_argument("-o", "--output", required=True, metavar="DIR", type=output_folder,
                            help="the folder to write into (not a source folder)")
     normalize.add_argument("--aliases", metavar="FILE", type=Path, help="an alias file to apply (kind, alias, canonical)")
     normalize.add_argument("--index", metavar="FILE", type=Path,
                            help="an earlier index.tsv whose ids are kept (new labels get new ids)")
-    normalize.add_argument("--propose", metavar="FILE", type=Path,
+    normalize.add_argument("--propose", metavar="FILE", type=output_file,
                            help="also write proposed aliases for duplicate labels (as `duplicates -o`) to FILE")
     _add_wordnet_options(normalize)
     normalize.set_defaults(func=run_normalize)
@@ -63,7 +55,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                     "`foonql normalize --aliases`.",
     )
     duplicates.add_argument("paths", nargs="+", metavar="SRC", help="FOON files, or folders of .txt/.json files")
-    duplicates.add_argument("-o", "--output", metavar="FILE", type=Path, help="write the proposals as an alias file")
+    duplicates.add_argument("-o", "--output", metavar="FILE", type=output_file, help="write the proposals as an alias file")
     duplicates.add_argument("--format", choices=("text", "json"), default="text")
     duplicates.add_argument("--aliases", metavar="FILE", type=Path,
                             help="apply these aliases first (their merges are not proposed again)")
@@ -74,16 +66,22 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _write_proposals(report: DuplicateReport, path: Path, min_active: float) -> None:
+    from foonql.normalize import generate_proposals
+
     with open(path, "w", encoding="utf-8", newline="\n") as file:
         file.writelines(line + "\n" for line in generate_proposals(report, min_active=min_active))
 
 
 def _find(index: LabelIndex, args: argparse.Namespace, kinds: tuple[str, ...] = ("object", "motion")) -> DuplicateReport:
+    from foonql.normalize import find_duplicates, open_wordnet
+
     return find_duplicates(index, open_wordnet(use=not args.no_wordnet), kinds=kinds, min_score=args.min_score)
 
 
 def run_normalize(args: argparse.Namespace) -> int:
     """Normalise ``args.paths`` into ``args.output``; print a summary and the readers' warnings."""
+    from foonql.normalize import INDEX_FILE, RECORDS_FILE, normalize_files, read_aliases, read_index
+
     aliases = read_aliases(args.aliases) if args.aliases else None
     base = read_index(args.index) if args.index else None
     result = normalize_files(args.paths, args.output, aliases=aliases, base=base,
@@ -91,13 +89,15 @@ def run_normalize(args: argparse.Namespace) -> int:
     for warning in result.warnings:
         print(f"warning: {warning}", file=sys.stderr)
     kinds = ", ".join(f"{len(labels)} {kind}s" for kind, labels in result.index.ids.items())
-    applied = f", {len(aliases)} aliases applied" if aliases else ""
-    print(f"normalized {len(result.files)} files into {args.output}{applied}: {len(result.index)} labels in "
-          f"{args.output / INDEX_FILE} ({kinds}), {len(result.changes)} changes in {args.output / RECORDS_FILE}")
+    applied = f", {counted(len(aliases), 'alias', 'aliases')} applied" if aliases else ""
+    print(f"normalized {counted(len(result.files), 'file')} into {args.output}{applied}: "
+          f"{counted(len(result.index), 'label')} in {args.output / INDEX_FILE} ({kinds}), "
+          f"{counted(len(result.changes), 'change')} in {args.output / RECORDS_FILE}")
     if args.propose:
         report = _find(result.index, args)
         _write_proposals(report, args.propose, args.min_active)
-        print(f"{len(report.proposals)} proposed aliases in {args.propose}; {report.wordnet_note}")
+        print(f"{counted(len(report.proposals), 'proposed alias', 'proposed aliases')} in {args.propose}; "
+              f"{report.wordnet_note}")
     return 0
 
 
@@ -108,12 +108,14 @@ def _print_text(report: DuplicateReport) -> None:
               f"{proposal.canonical} ({proposal.canonical_count})")
         for evidence in proposal.evidence:
             print(f"      {evidence.rule} {evidence.score:.2f}: {evidence.detail}")
-    compared = ", ".join(f"{count} {kind} labels" for kind, count in report.label_counts.items())
-    print(f"{len(report.proposals)} proposals from {compared}")
+    compared = ", ".join(counted(count, f"{kind} label") for kind, count in report.label_counts.items())
+    print(f"{counted(len(report.proposals), 'proposal')} from {compared}")
 
 
 def run_duplicates(args: argparse.Namespace) -> int:
     """Report the proposed aliases of ``args.paths`` as text or JSON; write them with ``-o``."""
+    from foonql.normalize import build_index, read_aliases, read_inputs
+
     aliases = read_aliases(args.aliases) if args.aliases else None
     inputs = read_inputs(args.paths)
     if args.output is not None and args.output.resolve() in {path.resolve() for path, _ in inputs}:
@@ -128,5 +130,6 @@ def run_duplicates(args: argparse.Namespace) -> int:
         _print_text(report)
     if args.output is not None:
         _write_proposals(report, args.output, args.min_active)
-        print(f"wrote {len(report.proposals)} proposed aliases to {args.output}", file=sys.stderr)
+        print(f"wrote {counted(len(report.proposals), 'proposed alias', 'proposed aliases')} to {args.output}",
+              file=sys.stderr)
     return 0

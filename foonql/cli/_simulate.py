@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
 from foonql.cli._load import add_kb_option
+from foonql.cli._paths import output_file, output_folder
 from foonql.cli._run import add_format_option, open_session, print_results, read_script
 
 __all__ = ["register", "run_simulate"]
@@ -24,9 +24,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("script", metavar="FILE.fql", help="the script; - reads standard input")
     add_kb_option(parser)
     add_format_option(parser)
-    parser.add_argument("--report", type=Path, default=None, metavar="FILE.json",
+    parser.add_argument("--report", type=output_file, default=None, metavar="FILE.json",
                         help="write the simulation report (every SIMULATE statement's run) here")
-    parser.add_argument("--frames", type=Path, default=None, metavar="DIR",
+    parser.add_argument("--frames", type=output_folder, default=None, metavar="DIR",
                         help="write camera frames of each SIMULATE without FRAMES to DIR/line-<n>/")
     parser.set_defaults(func=run_simulate)
 

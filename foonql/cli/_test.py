@@ -6,13 +6,14 @@ import argparse
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from foonql import kb as knowledge
 from foonql.cli._load import add_kb_option
 from foonql.cli._run import read_script
 from foonql.errors import FoonqlError, FoonValueError
-from foonql.query.session import Session
-from foonql.rdf import KnowledgeBase
+
+if TYPE_CHECKING:
+    from foonql.rdf import KnowledgeBase
 
 __all__ = ["register", "run_test", "script_files", "FileOutcome", "check_file"]
 
@@ -62,6 +63,8 @@ def check_file(path: Path, kb: KnowledgeBase | None = None) -> FileOutcome:
 
     ``kb`` None gives the script a fresh knowledge base of the embedded recipes.
     """
+    from foonql.query.session import Session
+
     outcome = FileOutcome(path)
     try:
         text, source, base_dir = read_script(str(path))
@@ -81,6 +84,8 @@ def run_test(args: argparse.Namespace) -> int:
     files = list(script_files(args.paths))
     if not files:
         raise FoonValueError(f"no .fql files in {', '.join(args.paths)}")
+    from foonql import kb as knowledge
+
     shared = None if args.kb is None else knowledge.open_kb(args.kb)
     passed = failed = 0
     for path in files:

@@ -42,6 +42,7 @@ from foonql.query.render import object_literal
 from foonql.query import results as r
 from foonql.query.resolve import Vocabulary, matches
 from foonql.rdf import KnowledgeBase
+from foonql.wording import counted
 
 __all__ = ["Workspace", "execute"]
 
@@ -283,7 +284,7 @@ def _tree_found(subject: r.MakeResult | r.SimulateResult) -> str:
     tree = subject.task_tree
     if tree is None:
         return "no task tree (missing: " + ", ".join(map(str, subject.missing)) + ")"
-    return f"a task tree of {len(tree)} steps"
+    return f"a task tree of {counted(len(tree), 'step')}"
 
 
 def _assert(op: plan.AssertOp, ws: Workspace) -> r.AssertResult:
@@ -295,12 +296,12 @@ def _assert(op: plan.AssertOp, ws: Workspace) -> r.AssertResult:
         value: float | None = None
         if check.measure == "count":
             value = subject.count
-            found = f"{value} rows"
+            found = counted(value, "row")
         elif subject.task_tree is None:
             found = _tree_found(subject)
         elif check.measure == "steps":
             value = len(subject.task_tree)
-            found = f"{value} steps"
+            found = counted(value, "step")
         else:
             value = subject.task_tree.cost
             found = f"cost {value:g}"

@@ -20,6 +20,7 @@ from foonql.motion import Trajectory
 from foonql.query import ast, plan
 from foonql.query.render import number_text, object_json, step_command, table_lines, unit_json
 from foonql.rdf import MergeReport
+from foonql.wording import counted
 
 if TYPE_CHECKING:  # foonql.sim loads pybullet, which only SIMULATE needs
     from foonql.sim import SimulationRun
@@ -77,8 +78,9 @@ class LoadResult(StatementResult):
 
     def to_text(self) -> str:
         r = self.report
-        return (f"LOAD: {r.units_read} units read from {r.sources} sources: {r.units_added} new, "
-                f"{r.units_known} already known; {r.nodes_added} new object nodes; {self.units} units")
+        return (f"LOAD: {counted(r.units_read, 'unit')} read from {counted(r.sources, 'source')}: "
+                f"{r.units_added} new, {r.units_known} already known; "
+                f"{counted(r.nodes_added, 'new object node')}; {counted(self.units, 'unit')}")
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,7 +96,7 @@ class KitchenResult(StatementResult):
                 "unknown": [object_json(node) for node in self.unknown]}
 
     def to_text(self) -> str:
-        text = f"KITCHEN {self.name}: {len(self.nodes)} object nodes"
+        text = f"KITCHEN {self.name}: {counted(len(self.nodes), 'object node')}"
         if self.unknown:
             text += (f"; {len(self.unknown)} not in the knowledge base: "
                      + ", ".join(str(node) for node in self.unknown))
@@ -174,7 +176,7 @@ class MakeResult(StatementResult):
         proof = ", proven optimal" if tree.proven_optimal else ""
         if not tree.units:
             return f"{head}: found, 0 steps (the goal is in the kitchen)"
-        lines = [f"{head}: found, {len(tree)} steps, cost {number_text(tree.cost)}{proof}"]
+        lines = [f"{head}: found, {counted(len(tree), 'step')}, cost {number_text(tree.cost)}{proof}"]
         lines.extend(f"  {number}. {step_command(unit, self.level)}"
                      for number, unit in enumerate(tree.units, 1))
         return "\n".join(lines)
@@ -360,7 +362,7 @@ class SparqlResult(StatementResult):
         if self.boolean is not None:
             return f"SPARQL: {'true' if self.boolean else 'false'}"
         cells = [["" if value is None else value for value in row] for row in self.rows]
-        return "\n".join((f"SPARQL: {self.count} rows",
+        return "\n".join((f"SPARQL: {counted(self.count, 'row')}",
                           *("  " + line for line in table_lines(self.columns, cells))))
 
 
@@ -383,7 +385,7 @@ class GenerateResult(StatementResult):
     def to_text(self) -> str:
         path = self.trajectory
         pose = ", ".join(f"{name}={value:.3f}" for name, value in path.pose(len(path)).items())
-        lines = [f"GENERATE MOTION {path.motion_type}: {len(path)} steps, largest constraint error "
+        lines = [f"GENERATE MOTION {path.motion_type}: {counted(len(path), 'step')}, largest constraint error "
                  f"{path.constraint_error():.2e}", f"  end pose: {pose}"]
         lines.extend(f"  wrote {written}" for written in (self.path, self.plot) if written)
         return "\n".join(lines)

@@ -9,15 +9,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from foonql.choices import EXPORT_SUFFIXES
 from foonql.errors import FoonFormatError
 from foonql.model import FoonNetwork
 from foonql.rdf.merge import MergeReport, SourceInfo, merge_units
 from foonql.rdf.store import KnowledgeBase, oxigraph_graph
 
-__all__ = ["RDF_FORMATS", "export_rdf", "read_rdf", "import_rdf", "rdf_format_of"]
+__all__ = ["RDF_FORMATS", "export_rdf", "rdf_text", "read_rdf", "import_rdf", "rdf_format_of"]
 
 RDF_FORMATS = {"turtle": "ox-turtle", "ntriples": "ox-ntriples", "jsonld": "ox-json-ld"}
-_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld"}
+_SUFFIXES = {suffix: fmt for suffix, fmt in EXPORT_SUFFIXES.items() if fmt in RDF_FORMATS}
 
 
 def rdf_format_of(path: str | Path) -> str | None:
@@ -30,6 +31,13 @@ def export_rdf(kb: KnowledgeBase, path: str | Path, fmt: str = "turtle") -> None
     if fmt not in RDF_FORMATS:
         raise ValueError(f"Expected an RDF format among {', '.join(RDF_FORMATS)}, got {fmt!r}.")
     kb.graph.serialize(destination=str(path), format=RDF_FORMATS[fmt])
+
+
+def rdf_text(kb: KnowledgeBase, fmt: str = "turtle") -> str:
+    """Every triple of ``kb`` as text in ``fmt`` (turtle, ntriples or jsonld)."""
+    if fmt not in RDF_FORMATS:
+        raise ValueError(f"Expected an RDF format among {', '.join(RDF_FORMATS)}, got {fmt!r}.")
+    return kb.graph.serialize(format=RDF_FORMATS[fmt])
 
 
 def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dict[str, SourceInfo]]:

@@ -150,7 +150,7 @@ class ShapeTable:
         spec = self.find(label)
         if spec is not None:
             return spec
-        warnings.warn(f"no shape for {label!r} in the shape table; using a generic box",
+        warnings.warn(f"no shape for {label!r} in the shape table; a generic box stands in",
                       UnknownShapeWarning, stacklevel=2)
         return self.generic
 

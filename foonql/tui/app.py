@@ -28,7 +28,15 @@ from foonql.query.session import Session
 from foonql.rdf import KnowledgeBase
 from foonql.tui._annotation import LabelVocabulary, save_draft
 from foonql.tui._catalog import Catalog
-from foonql.tui.widgets import AnalysisPanel, Annotator, Browser, QueryEditor, QueryPane, SimulationLog
+from foonql.tui.widgets import (
+    AnalysisPanel,
+    Annotator,
+    Browser,
+    QueryEditor,
+    QueryPane,
+    SimulationLog,
+)
+from foonql.wording import counted
 
 __all__ = ["FoonqlApp", "TABS"]
 
@@ -162,8 +170,9 @@ class FoonqlApp(App[None]):
     def _described(self, generation: int, catalog: Catalog, vocabulary: LabelVocabulary,
                    counts: dict[str, int]) -> None:
         self.described_generation = generation
-        self.sub_title = (f"{self.kb.location}: {counts['units']} units, {counts['object_nodes_level3']} "
-                          f"object nodes, {counts['motion_types']} motion types, {counts['sources']} sources")
+        self.sub_title = (f"{self.kb.location}: {counted(counts['units'], 'unit')}, "
+                          f"{counted(counts['object_nodes_level3'], 'object node')}, "
+                          f"{counted(counts['motion_types'], 'motion type')}, {counted(counts['sources'], 'source')}")
         self.query_one(Browser).show_catalog(catalog)
         self.query_one(Annotator).show_vocabulary(vocabulary)
         self.query_one(AnalysisPanel).request()

@@ -29,8 +29,15 @@ def test_one_command_builds_only_its_module():
     assert _commands(build_parser("nonsense")) == set(COMMAND_HOMES)
 
 
-def test_check_starts_without_the_heavy_libraries():
-    code = ("import sys; from foonql.cli import build_parser; build_parser('check'); "
-            "print(sorted(m for m in ('rdflib', 'scipy', 'matplotlib', 'textual') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == "[]"
+HEAVY = ("rdflib", "pyoxigraph", "networkx", "numpy", "scipy", "matplotlib", "pyparsing", "textual", "pybullet",
+         "nltk", "pyshacl")
+
+
+def test_help_of_the_program_and_of_every_command_imports_nothing_heavy():
+    """``foonql --help`` and ``foonql COMMAND --help`` start as fast as argparse (benchmarks/bench_startup.py)."""
+    code = ("import sys\nfrom foonql.cli import main\n"
+            "for argv in [[], *([name] for name in sys.argv[1:])]:\n"
+            "    try:\n        main([*argv, '--help'])\n    except SystemExit:\n        pass\n"
+            f"print('HEAVY', sorted(m for m in {HEAVY!r} if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code, *COMMAND_HOMES], capture_output=True, text=True, check=True)
+    assert done.stdout.splitlines()[-1] == "HEAVY []"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -48,6 +49,13 @@ def test_examples_run(examples, name, capsys):
     results = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert results
     assert all(result["passed"] for result in results if result["kind"] == "assert")
+
+
+@pytest.mark.parametrize("name", QUICK_EXAMPLES)
+def test_counted_nouns_agree_with_their_number_in_every_example(examples, name, capsys):
+    assert main(["run", str(examples / name)]) == 0
+    out = capsys.readouterr()
+    assert not re.findall(r"\b1 [a-z]+s\b", out.out + out.err)
 
 
 def test_tour_shows_the_main_statements(examples, capsys):

@@ -56,7 +56,7 @@ def test_tomato_salad_all_simulated_steps_done(recipes_dir):
     _assert_all_simulated_done(run)
     skills = {step.skill for step in run.steps if step.status == "done"}
     assert skills == {"pick-and-place", "pour", "sprinkle", "mix"}
-    assert run.warnings == ("no shape for 'basil' in the shape table; using a generic box",)
+    assert run.warnings == ("no shape for 'basil' in the shape table; a generic box stands in",)
 
 
 def test_target_moved_out_of_reach_fails_with_its_measured_fraction(recipes_dir, tmp_path):

@@ -9,12 +9,18 @@ from textual.app import ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
-from textual.suggester import SuggestFromList, Suggester
+from textual.suggester import Suggester, SuggestFromList
 from textual.widgets import Button, Checkbox, Input, Label, Static
 
 from foonql.errors import FoonqlError
 from foonql.rdf import MergeReport
-from foonql.tui._annotation import AnnotationDraft, LabelVocabulary, object_ref, parse_states
+from foonql.tui._annotation import (
+    AnnotationDraft,
+    LabelVocabulary,
+    object_ref,
+    parse_states,
+)
+from foonql.wording import counted
 
 __all__ = ["Annotator", "LastItemSuggester"]
 
@@ -237,8 +243,8 @@ class Annotator(Vertical):
         """The draft was written to ``path`` and merged: start a new one."""
         self.draft = AnnotationDraft()
         self.query_one("#save-path", Input).value = ""
-        self.report(f"saved {path} and merged it: {report.units_added} new units, "
-                    f"{report.units_known} already known, {report.nodes_added} new object nodes")
+        self.report(f"saved {path} and merged it: {counted(report.units_added, 'new unit')}, "
+                    f"{report.units_known} already known, {counted(report.nodes_added, 'new object node')}")
 
     def report(self, message: str, error: bool = False) -> None:
         """Say what the last action did, and show the draft as it is now."""

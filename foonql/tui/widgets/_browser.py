@@ -10,6 +10,7 @@ from textual.widgets import Input, Label, Tree
 from textual.widgets.tree import TreeNode
 
 from foonql.model import FunctionalUnit, ObjectNode, ObjectRef
+from foonql.wording import counted
 from foonql.tui._catalog import CATEGORIES, Catalog, unit_title
 
 __all__ = ["Browser"]
@@ -59,7 +60,7 @@ class Browser(Horizontal):
         tree = self.query_one("#browse-list", Tree)
         tree.clear()
         found = self.catalog.search(text)
-        tree.root.set_label(f"knowledge base ({len(self.catalog.units)} units)")
+        tree.root.set_label(f"knowledge base ({counted(len(self.catalog.units), 'unit')})")
         for category in CATEGORIES:
             items = found[category]
             branch = tree.root.add(f"{category} ({len(items)})", expand=bool(text) or category == "objects")

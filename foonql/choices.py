@@ -1,0 +1,38 @@
+"""The choices of the parameters users set, defined once for the layers and the shells.
+
+It imports nothing, so the command line offers them (and ``foonql --help`` lists
+them) without loading the layers that implement them.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "CENTRALITY_MEASURES",
+    "CENTRALITY_DIRECTIONS",
+    "FREQUENCY_KINDS",
+    "FREQUENCY_COUNTS",
+    "MAX_DRAWN_UNITS",
+    "EXPORT_FORMATS",
+    "EXPORT_SUFFIXES",
+]
+
+CENTRALITY_MEASURES = ("degree", "eigenvector", "katz")
+"""Centrality measures of objects on the one-mode projection."""
+
+CENTRALITY_DIRECTIONS = ("undirected", "in", "out")
+"""Which edges of the projection a centrality counts."""
+
+FREQUENCY_KINDS = ("motions", "objects", "states")
+"""What a frequency counts."""
+
+FREQUENCY_COUNTS = ("units", "occurrences")
+"""Frequencies over merged units, or over every annotated occurrence."""
+
+MAX_DRAWN_UNITS = 120
+"""The most units one drawing holds by default."""
+
+EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json")
+"""Formats the knowledge base exports to: three RDF syntaxes, FOON text and FOON JSON."""
+
+EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json"}
+"""The export format a file name's suffix stands for."""
