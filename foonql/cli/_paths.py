@@ -1,4 +1,4 @@
-"""argparse types of the paths a command writes: checked, and their folders made, before any work.
+"""argparse types of the paths a command writes: checked (and a file's folder made) before any work.
 
 Each turns a bad path into one ``error:`` line of argparse naming it, never a
 traceback after the work is done.
@@ -38,9 +38,11 @@ def output_file_or_stdout(text: str) -> Path | str:
 
 
 def output_folder(text: str) -> Path:
-    """A folder to write into: refused when it is a file; made when missing."""
+    """A folder to write into: refused when it or a folder above it is a file (the command makes it)."""
     path = Path(text)
-    if path.exists() and not path.is_dir():
-        raise argparse.ArgumentTypeError(f"{text} is a file; name a folder to write into")
-    _make_folder(path, text)
+    for folder in (path, *path.parents):
+        if folder.exists():
+            if not folder.is_dir():
+                raise argparse.ArgumentTypeError(f"{folder} is a file; name a folder to write into")
+            break
     return path

@@ -85,7 +85,7 @@ async def test_save_writes_the_foon_file_and_merges_it(app, kb, tmp_path):
         await _fill(app, pilot, save_path="jam_toast.txt")
         await pilot.press("ctrl+s")
         await settle(app, pilot)
-        assert _text(app, "#annotate-status").startswith(f"saved {tmp_path / 'jam_toast.txt'} and merged it: 1 new units")
+        assert _text(app, "#annotate-status").startswith(f"saved {tmp_path / 'jam_toast.txt'} and merged it: 1 new unit, ")
         subgraph = read_foon(tmp_path / "jam_toast.txt")
         assert subgraph.videos == ("https://example.org/jam-toast",)
         assert str(subgraph.units[0].motion) == "spread" and subgraph.units[0].motion.start == "0:10"

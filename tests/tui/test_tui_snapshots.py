@@ -16,10 +16,15 @@ SNAPSHOTS = Path(__file__).parent / "snapshots"
 SIZE = (110, 32)
 
 
-async def _compare(app, pilot, name: str, tmp_path: Path) -> None:
-    """The screen now, as SVG, against ``snapshots/<name>.svg`` (cursors still, so that it is stable)."""
+def _hold_cursors_still(app) -> None:
+    """No cursor blinks: a blink timer that fires while the machine is loaded would flip a cell."""
     for widget in app.query("Input, TextArea"):
         widget.cursor_blink = False
+
+
+async def _compare(app, pilot, name: str, tmp_path: Path) -> None:
+    """The screen now, as SVG, against ``snapshots/<name>.svg`` (cursors still, so that it is stable)."""
+    _hold_cursors_still(app)
     await pilot.pause()
     svg = app.export_screenshot(title=name)
     path = SNAPSHOTS / f"{name}.svg"
@@ -34,6 +39,7 @@ async def _compare(app, pilot, name: str, tmp_path: Path) -> None:
 
 async def test_snapshot_of_a_make_in_the_query_tab(app, tmp_path):
     async with app.run_test(size=SIZE) as pilot:
+        _hold_cursors_still(app)
         await settle(app, pilot)
         await run_query(app, pilot, '-- the goal of the test recipe\nMAKE "buttered bread" GIVEN kitchen ;')
         await _compare(app, pilot, "query_make", tmp_path)
@@ -41,6 +47,7 @@ async def test_snapshot_of_a_make_in_the_query_tab(app, tmp_path):
 
 async def test_snapshot_of_the_analyse_tab(app, tmp_path):
     async with app.run_test(size=SIZE) as pilot:
+        _hold_cursors_still(app)
         await settle(app, pilot)
         await pilot.press("alt+3")
         await settle(app, pilot)
@@ -49,6 +56,7 @@ async def test_snapshot_of_the_analyse_tab(app, tmp_path):
 
 async def test_snapshot_of_a_unit_being_annotated(app, tmp_path):
     async with app.run_test(size=SIZE) as pilot:
+        _hold_cursors_still(app)
         await settle(app, pilot)
         await pilot.press("alt+4")
         await _fill(app, pilot, source="https://example.org/jam-toast")
