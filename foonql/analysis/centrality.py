@@ -41,6 +41,13 @@ import numpy as np
 import scipy.sparse as sp
 
 from foonql.analysis.projection import adjacency_matrix, projection
+from foonql.choices import (
+    ANALYSIS_LEVEL,
+    ANALYSIS_TOP,
+    CENTRALITY_BOTTOM,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+)
 from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -58,16 +65,13 @@ __all__ = [
     "centrality",
 ]
 
-MEASURES = ("degree", "eigenvector", "katz")
-DIRECTIONS = ("undirected", "in", "out")
+MEASURES = CENTRALITY_MEASURES
+DIRECTIONS = CENTRALITY_DIRECTIONS
 KATZ_FRACTION = 0.5
 
-DEFAULT_LEVEL = 1
-"""The hierarchy level analyses work at unless told (object types, as in the paper)."""
-DEFAULT_TOP = 10
-"""How many of the first rows an analysis gives unless told."""
-DEFAULT_BOTTOM = 0
-"""How many of the last rows a centrality gives unless told."""
+DEFAULT_LEVEL = ANALYSIS_LEVEL
+DEFAULT_TOP = ANALYSIS_TOP
+DEFAULT_BOTTOM = CENTRALITY_BOTTOM
 _DENSE_BELOW = 64
 _ZERO = 1e-12
 

@@ -22,17 +22,16 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
-from foonql.analysis.centrality import DEFAULT_TOP
+from foonql.choices import ANALYSIS_TOP, FREQUENCY_COUNTS, FREQUENCY_KINDS
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = ["FREQUENCY_KINDS", "COUNTS", "frequency"]
 
-FREQUENCY_KINDS = ("motions", "objects", "states")
-COUNTS = ("units", "occurrences")
+COUNTS = FREQUENCY_COUNTS
 
 
-def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = DEFAULT_TOP,
+def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = ANALYSIS_TOP,
               count: str = "units") -> list[tuple[str, int]]:
     """The ``top`` most frequent motions, objects or states of ``kb``, most frequent first.
 

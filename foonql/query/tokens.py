@@ -3,7 +3,9 @@
 Everything that reads FoonQL text takes its tokens from here: the pyparsing
 grammar (:mod:`foonql.query.grammar`) builds its terminals from these patterns,
 syntax errors (:mod:`foonql.query.parse`) quote the tokens around a failure,
-and the TUI's editor colours them. A token is one of :data:`KINDS`:
+and the TUI's editor colours them. The value words of measures, formats and kinds are the
+choices of :mod:`foonql.choices`, which the CLI offers too. A token is one of
+:data:`KINDS`:
 
 - ``comment``: ``--`` to the end of the line;
 - ``raw``: ``\"\"\"...\"\"\"`` (a SPARQL text), possibly over several lines;
@@ -26,6 +28,7 @@ import json
 import re
 from dataclasses import dataclass
 
+from foonql.choices import CENTRALITY_MEASURES, EXPORT_FORMATS, FREQUENCY_KINDS
 from foonql.errors import TokenError
 
 __all__ = [
@@ -106,7 +109,7 @@ STATEMENT_KEYWORDS = (
 """The words a statement starts with."""
 
 CLAUSE_KEYWORDS = (
-    "AT", "AVOIDS", "BOTTOM", "BY", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
+    "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
     "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PLOT", "RATE", "SEED",
     "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE",
 )
@@ -115,13 +118,7 @@ CLAUSE_KEYWORDS = (
 MAKE_STRATEGIES = ("paper", "optimal")
 """Retrieval strategies of ``MAKE ... USING`` (of :data:`foonql.algorithms.STRATEGIES`)."""
 
-CENTRALITY_MEASURES = ("degree", "eigenvector", "katz")
-"""Measures of ``CENTRALITY``."""
-
-EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json")
-"""Formats of ``EXPORT``."""
-
-LABEL_KINDS = ("objects", "motions", "states")
+LABEL_KINDS = FREQUENCY_KINDS
 """What ``SHOW`` and ``FREQUENCY OF`` list besides units."""
 
 UNIT_FIELDS = ("motion", "state", "source")

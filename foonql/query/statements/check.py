@@ -17,6 +17,7 @@ from foonql.query.resolve import matches, object_node
 from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
 from foonql.query.tokens import quote_string
+from foonql.wording import counted
 
 __all__ = ["AssertOp", "AssertResult", "ASSERT"]
 
@@ -98,7 +99,7 @@ def _tree_found(subject) -> str:
     tree = subject.task_tree
     if tree is None:
         return "no task tree (missing: " + ", ".join(map(render_object, subject.missing)) + ")"
-    return f"a task tree of {len(tree)} step{'' if len(tree) == 1 else 's'}"
+    return f"a task tree of {counted(len(tree), 'step')}"
 
 
 def run_assert(op: AssertOp, runtime: Runtime) -> AssertResult:
@@ -110,12 +111,12 @@ def run_assert(op: AssertOp, runtime: Runtime) -> AssertResult:
         value: float | None = None
         if check.measure == "count":
             value = subject.count
-            found = f"{value} row{'' if value == 1 else 's'}"
+            found = counted(value, "row")
         elif subject.task_tree is None:
             found = _tree_found(subject)
         elif check.measure == "steps":
             value = len(subject.task_tree)
-            found = f"{value} step{'' if value == 1 else 's'}"
+            found = counted(value, "step")
         else:
             value = subject.task_tree.cost
             found = f"cost {value:g}"

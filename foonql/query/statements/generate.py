@@ -16,6 +16,7 @@ from foonql.query.context import QueryContext, Runtime
 from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
 from foonql.query.statements.analysis import figure_path
+from foonql.wording import counted
 
 __all__ = ["DEFAULT_LAMBDA", "GenerateOp", "GenerateResult", "GENERATE"]
 
@@ -54,7 +55,7 @@ class GenerateResult(StatementResult):
     def to_text(self) -> str:
         path = self.trajectory
         pose = ", ".join(f"{name}={value:.3f}" for name, value in path.pose(len(path)).items())
-        lines = [f"GENERATE MOTION {path.motion_type}: {len(path)} steps, largest constraint error "
+        lines = [f"GENERATE MOTION {path.motion_type}: {counted(len(path), 'step')}, largest constraint error "
                  f"{path.constraint_error():.2e}", f"  end pose: {pose}"]
         lines.extend(f"  wrote {written}" for written in (self.path, self.plot) if written)
         return "\n".join(lines)

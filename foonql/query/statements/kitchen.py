@@ -29,6 +29,7 @@ from foonql.query.resolve import matches, object_node
 from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
 from foonql.query.views import StoreViews
+from foonql.wording import counted
 
 __all__ = ["Kitchen", "kitchen_of", "named_nodes", "KitchenOp", "ReadKitchenOp", "KitchenResult",
            "KITCHEN", "KITCHEN_FROM"]
@@ -130,7 +131,7 @@ class KitchenResult(StatementResult):
                 "unknown": [object_json(node) for node in self.unknown]}
 
     def to_text(self) -> str:
-        text = f"KITCHEN {self.name}: {len(self.nodes)} object node{'' if len(self.nodes) == 1 else 's'}"
+        text = f"KITCHEN {self.name}: {counted(len(self.nodes), 'object node')}"
         if self.unknown:
             text += f"; {len(self.unknown)} not in the knowledge base: {render_objects(self.unknown)}"
         return text

@@ -23,6 +23,7 @@ from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
 from foonql.query.statements.costs import DEFAULT_COSTS, CostFileTable, CostTable, cost_table_of, costs_to_run
 from foonql.query.statements.kitchen import Kitchen, kitchen_of
+from foonql.wording import counted
 
 __all__ = ["DEFAULT_STRATEGY", "DEFAULT_LEVEL", "MakeOp", "MakeResult", "compile_make", "run_make", "MAKE"]
 
@@ -117,8 +118,7 @@ class MakeResult(StatementResult):
         proof = ", proven optimal" if tree.proven_optimal else ""
         if not tree.units:
             return f"{head}: found, 0 steps (the goal is in the kitchen)"
-        steps = f"{len(tree)} step{'' if len(tree) == 1 else 's'}"
-        lines = [f"{head}: found, {steps}, cost {number_text(tree.cost)}{proof}"]
+        lines = [f"{head}: found, {counted(len(tree), 'step')}, cost {number_text(tree.cost)}{proof}"]
         lines.extend(f"  {number}. {step_command(unit, self.level)}"
                      for number, unit in enumerate(tree.units, 1))
         return "\n".join(lines)

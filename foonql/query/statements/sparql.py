@@ -10,6 +10,7 @@ from foonql.query.render import table_lines
 from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
 from foonql.rdf.sparql_kind import sparql_is_update
+from foonql.wording import counted
 
 __all__ = ["SparqlOp", "SparqlResult", "SPARQL"]
 
@@ -52,7 +53,7 @@ class SparqlResult(StatementResult):
         if self.boolean is not None:
             return f"SPARQL: {'true' if self.boolean else 'false'}"
         cells = [["" if value is None else value for value in row] for row in self.rows]
-        return "\n".join((f"SPARQL: {self.count} rows",
+        return "\n".join((f"SPARQL: {counted(self.count, 'row')}",
                           *("  " + line for line in table_lines(self.columns, cells))))
 
 
