@@ -26,7 +26,7 @@ sys.path.insert(0, str(ROOT))
 
 from benchmarks._shared import FOON111  # noqa: E402
 from foonql.normalize import (  # noqa: E402
-    build_index,
+    build_label_index,
     build_wordnet_corpus,
     find_duplicates,
     normalize_files,
@@ -66,7 +66,7 @@ def stages(cache: Path, out: Path) -> list[tuple[str, float, float]]:
     _stage("cold: lay out the WordNet corpus", lambda: build_wordnet_corpus(cache=cache), rows)
     wordnet = open_wordnet(cache=cache)
     _stage("cold: load nltk's reader", wordnet.nltk_reader, rows)
-    index = build_index(subgraph for _, subgraph in read_inputs(FOON111, progress_bar=False))
+    index = build_label_index(subgraph for _, subgraph in read_inputs(FOON111, progress_bar=False))
     _stage("cold: look up every object and motion label",
            lambda: (wordnet.lookup_all(list(index.ids["object"]), NOUN, progress_bar=False),
                     wordnet.lookup_all(list(index.ids["motion"]), VERB, progress_bar=False), wordnet.save()), rows)

@@ -23,39 +23,38 @@ from __future__ import annotations
 
 import importlib
 
-__all__ = [
-    "open_kb",
-    "default_kb",
-    "load",
-    "stats",
-    "export",
-    "read_foon",
-    "write_foon",
-    "parse_query",
-    "Session",
-    "build_index",
-    "retrieve_task_tree",
-    "generate_motion",
-    "plan_trajectories",
-    "simulate_task_sequence",
-]
-
-_HOMES = {
-    "open_kb": "foonql.kb",
-    "default_kb": "foonql.kb",
-    "load": "foonql.kb",
-    "stats": "foonql.kb",
-    "export": "foonql.kb",
-    "read_foon": "foonql.formats",
-    "write_foon": "foonql.formats",
-    "parse_query": "foonql.query",
-    "Session": "foonql.query",
-    "build_index": "foonql.algorithms",
-    "retrieve_task_tree": "foonql.algorithms",
-    "generate_motion": "foonql.motion",
-    "plan_trajectories": "foonql.motion",
-    "simulate_task_sequence": "foonql.sim.simulate",
+# Where each public name lives; grouped by layer, along the data flow. The CLI and the TUI
+# import only these names (tests/test_layers.py checks it).
+_LAYERS = {
+    "foonql.model": ("ObjectNode", "State", "MotionNode", "ObjectRef", "FunctionalUnit", "FoonNetwork",
+                     "Subgraph", "TaskTree", "normalize_label"),
+    "foonql.formats": ("read_foon", "write_foon", "generate_foon", "validate_foon", "check_foon",
+                       "iter_foon_files", "read_subgraph", "read_kitchen", "read_cost_table"),
+    "foonql.rdf": ("KnowledgeBase", "MergeReport"),
+    "foonql.rdf.validate": ("validate_kb",),
+    "foonql.kb": ("open_kb", "default_kb", "load", "stats", "export", "export_text", "dataset_dir",
+                  "write_dataset_dump"),
+    "foonql.normalize": ("build_label_index", "read_aliases", "read_inputs", "read_index", "normalize_files",
+                         "find_duplicates", "generate_proposals", "open_wordnet", "LabelIndex",
+                         "DuplicateReport", "INDEX_FILE", "RECORDS_FILE"),
+    "foonql.algorithms": ("build_index", "RetrievalIndex", "retrieve_task_tree"),
+    "foonql.analysis": ("centrality", "frequency", "projection", "projection_summary", "write_projection",
+                        "plot_centrality", "plot_frequency", "draw_units", "select_units", "CentralityRow"),
+    "foonql.motion": ("generate_motion", "plan_trajectories", "load_library", "motions_dir", "DEGREES",
+                      "MOTION_SPECS", "MotionModel"),
+    "foonql.motion.generate": ("generate_trajectory",),
+    "foonql.motion.library": ("refit_motion", "regenerate_motion"),
+    "foonql.motion.trajectory": ("format_csv", "write_csv"),
+    "foonql.motion.plot": ("plot_generation",),
+    "foonql.sim": ("StepResult", "format_run", "write_report"),
+    "foonql.sim.simulate": ("simulate_task_sequence",),
+    "foonql.query": ("Session", "parse_query", "parse_object", "parse_states", "quote_string", "render_object",
+                     "tokenize", "is_keyword", "step_command", "StatementResult", "MakeResult", "SimulateResult",
+                     "StatsResult"),
 }
+_HOMES = {name: module for module, names in _LAYERS.items() for name in names}
+
+__all__ = list(_HOMES)
 
 
 def __getattr__(name: str):

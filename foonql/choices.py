@@ -8,6 +8,10 @@ from __future__ import annotations
 
 __all__ = [
     "CENTRALITY_MEASURES",
+    "CENTRALITY_DIRECTION",
+    "FREQUENCY_OF",
+    "FREQUENCY_COUNT",
+    "DATASET_NAMES",
     "ANALYSIS_LEVEL",
     "ANALYSIS_TOP",
     "CENTRALITY_BOTTOM",
@@ -34,11 +38,23 @@ CENTRALITY_BOTTOM = 0
 CENTRALITY_DIRECTIONS = ("undirected", "in", "out")
 """Which edges of the projection a centrality counts."""
 
+CENTRALITY_DIRECTION = "undirected"
+"""The edges a centrality counts unless told (as in the paper)."""
+
 FREQUENCY_KINDS = ("motions", "objects", "states")
 """What a frequency counts."""
 
+FREQUENCY_OF = "motions"
+"""What a frequency counts unless told."""
+
 FREQUENCY_COUNTS = ("units", "occurrences")
 """Frequencies over merged units, or over every annotated occurrence."""
+
+FREQUENCY_COUNT = "units"
+"""What a frequency counts over unless told."""
+
+DATASET_NAMES = ("foon-111",)
+"""The named datasets packaged with foonql (``datasets/<name>/`` and its dump ``<name>.nt.gz``)."""
 
 MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""

@@ -11,7 +11,7 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
-from foonql.choices import EXPORT_FORMATS
+from foonql.choices import DATASET_NAMES, EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
 from foonql.errors import FoonValueError
 from foonql.formats import (
@@ -45,8 +45,6 @@ __all__ = [
     "export_text",
 ]
 
-DATASET_NAMES = ("foon-111",)
-"""The named datasets packaged with foonql (``datasets/<name>/`` and its dump ``<name>.nt.gz``)."""
 
 
 def recipes_dir() -> Path:

@@ -12,7 +12,8 @@ import foonql
 
 @pytest.mark.parametrize("name", foonql.__all__)
 def test_every_front_door_name_resolves(name):
-    assert callable(getattr(foonql, name))
+    value = getattr(foonql, name)
+    assert callable(value) or (name.isupper() and isinstance(value, (str, tuple, dict)))  # or a table, a file name
 
 
 def test_unknown_names_raise():

@@ -22,6 +22,9 @@ ALLOWED = {
     "sim": {"model", "motion"},
     "kb": {"model", "formats", "rdf"},
     "query": {"model", "formats", "rdf", "algorithms", "analysis", "normalize", "motion", "sim", "kb"},
+    # the shells: only the front door (``from foonql import ...``), and the CLI starts the TUI
+    "cli": {"tui"},
+    "tui": set(),
 }
 THIRD_PARTY_ONLY_IN = {"rdflib": {"rdf"}, "pyoxigraph": {"rdf"}, "oxrdflib": {"rdf"}, "pybullet": {"sim"}}
 
@@ -55,3 +58,29 @@ def test_a_layer_imports_only_the_layers_under_it(path):
             assert used == layer or used in LEAVES or used in ALLOWED[layer], f"{layer} imports foonql.{used}"
         elif top in THIRD_PARTY_ONLY_IN:
             assert layer in THIRD_PARTY_ONLY_IN[top], f"{layer} imports {top}"
+
+
+# The stages of the query language, in order: each imports only those before it (and the
+# statements' declarations sit between the shared pieces and compile/execute).
+QUERY_STAGES = ("tokens", "ast", "grammar", "parse", "render", "resolve", "results", "views", "context",
+                "statements", "compile", "execute", "session")
+
+
+@pytest.mark.parametrize("path", sorted((PACKAGE / "query").rglob("*.py")),
+                         ids=lambda p: str(p.relative_to(PACKAGE)))
+def test_the_query_stages_import_only_earlier_ones(path):
+    parts = path.relative_to(PACKAGE / "query").parts
+    stage = parts[0].removesuffix(".py")
+    if stage == "__init__":
+        return
+    for name in _imports(path):
+        if name.startswith("foonql.query."):
+            used = name.split(".")[2]
+            assert QUERY_STAGES.index(used) <= QUERY_STAGES.index(stage), f"query.{stage} imports query.{used}"
+
+
+def test_compile_is_pure():
+    """compile and the statements' rules reach no file, store or global of the layers below by name."""
+    text = (PACKAGE / "query" / "compile.py").read_text(encoding="utf-8")
+    assert "execute" not in _imports(PACKAGE / "query" / "compile.py")
+    assert "open(" not in text and "read_text" not in text and "default_library" not in text

@@ -45,6 +45,7 @@ from foonql.choices import (
     ANALYSIS_LEVEL,
     ANALYSIS_TOP,
     CENTRALITY_BOTTOM,
+    CENTRALITY_DIRECTION,
     CENTRALITY_DIRECTIONS,
     CENTRALITY_MEASURES,
 )
@@ -240,7 +241,7 @@ def rank_rows(G: nx.DiGraph, scores: dict[str, float], measure: str,
 
 def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = DEFAULT_LEVEL,
                top: int | None = DEFAULT_TOP, bottom: int = DEFAULT_BOTTOM,
-               direction: str = "undirected") -> list[CentralityRow]:
+               direction: str = CENTRALITY_DIRECTION) -> list[CentralityRow]:
     """The most (and least) central objects of ``kb`` by ``measure`` at hierarchy ``level``.
 
     Computed on :func:`~foonql.analysis.projection.projection` (cached per

@@ -22,7 +22,7 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
-from foonql.choices import ANALYSIS_TOP, FREQUENCY_COUNTS, FREQUENCY_KINDS
+from foonql.choices import ANALYSIS_TOP, FREQUENCY_COUNT, FREQUENCY_COUNTS, FREQUENCY_KINDS, FREQUENCY_OF
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -31,8 +31,8 @@ __all__ = ["FREQUENCY_KINDS", "COUNTS", "frequency"]
 COUNTS = FREQUENCY_COUNTS
 
 
-def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = ANALYSIS_TOP,
-              count: str = "units") -> list[tuple[str, int]]:
+def frequency(kb: KnowledgeBase, of: str = FREQUENCY_OF, top: int | None = ANALYSIS_TOP,
+              count: str = FREQUENCY_COUNT) -> list[tuple[str, int]]:
     """The ``top`` most frequent motions, objects or states of ``kb``, most frequent first.
 
     Parameters

@@ -10,14 +10,25 @@ from collections.abc import Callable, Sequence
 
 from typing import TYPE_CHECKING
 
-from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES, FREQUENCY_COUNTS, FREQUENCY_KINDS
+from foonql.choices import (
+    ANALYSIS_LEVEL,
+    ANALYSIS_TOP,
+    CENTRALITY_BOTTOM,
+    CENTRALITY_DIRECTION,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+    FREQUENCY_COUNT,
+    FREQUENCY_COUNTS,
+    FREQUENCY_KINDS,
+    FREQUENCY_OF,
+)
 from foonql.cli._load import add_kb_option, open_kb_from_args
 from foonql.cli._paths import output_file
 from foonql.errors import FoonValueError
 
 if TYPE_CHECKING:
-    from foonql.analysis import CentralityRow
-    from foonql.kb import KnowledgeBase
+    from foonql import CentralityRow
+    from foonql import KnowledgeBase
 
 __all__ = ["register", "run_analyse"]
 
@@ -36,17 +47,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("view", choices=_VIEWS, help="what to compute")
     add_kb_option(parser)
     parser.add_argument("--level", type=int, choices=(1, 2, 3), default=None,
-                        help="hierarchy level of objects for centrality and projection (default 1)")
-    parser.add_argument("--top", type=int, default=10, metavar="N", help="the N first rows (default 10)")
-    parser.add_argument("--bottom", type=int, default=None, metavar="N",
-                        help="centrality: also the N last rows (default: as many as --top; 0 for none)")
+                        help=f"hierarchy level of objects for centrality and projection (default {ANALYSIS_LEVEL})")
+    parser.add_argument("--top", type=int, default=ANALYSIS_TOP, metavar="N",
+                        help=f"the N first rows (default {ANALYSIS_TOP})")
+    parser.add_argument("--bottom", type=int, default=CENTRALITY_BOTTOM, metavar="N",
+                        help=f"centrality: also the N last rows (default {CENTRALITY_BOTTOM})")
     parser.add_argument("--measure", choices=(*CENTRALITY_MEASURES, "all"), default="all",
                         help="centrality measure (default: all three)")
-    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default="undirected",
+    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default=CENTRALITY_DIRECTION,
                         help="centrality: which edges count (default undirected, as in the paper)")
     parser.add_argument("--of", choices=FREQUENCY_KINDS, default=None,
-                        help="frequency: of motions (default), objects or states")
-    parser.add_argument("--count", choices=FREQUENCY_COUNTS, default="units",
+                        help=f"frequency: of motions, objects or states (default {FREQUENCY_OF})")
+    parser.add_argument("--count", choices=FREQUENCY_COUNTS, default=FREQUENCY_COUNT,
                         help="frequency: count merged units (default) or every annotated occurrence")
     parser.add_argument("--format", choices=("text", "json", "csv"), default="text")
     parser.add_argument("--plot", type=output_file, metavar="FILE.png|FILE.svg", default=None,
@@ -79,7 +91,7 @@ def run_analyse(args: argparse.Namespace) -> int:
 
 
 def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
-    from foonql.analysis import (
+    from foonql import (
         centrality,
         frequency,
         plot_centrality,
@@ -89,19 +101,18 @@ def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
         write_projection,
     )
 
-    level = args.level or 1
+    level = args.level or ANALYSIS_LEVEL
     if args.view == "centrality":
         measures = CENTRALITY_MEASURES if args.measure == "all" else (args.measure,)
-        bottom = args.top if args.bottom is None else args.bottom
         rows = [row for measure in measures
-                for row in centrality(kb, measure, level, args.top, bottom, args.direction)]
+                for row in centrality(kb, measure, level, args.top, args.bottom, args.direction)]
         header = ("measure", "rank", "name", "object", "kind", "score")
         _emit(args.format, header, [(r.measure, r.rank, r.name, r.object, r.kind, r.score) for r in rows],
               lambda: _centrality_text(rows, level, args.direction))
         if args.plot:
             plot_centrality(rows, args.plot, title=f"Object centrality, level {level} ({args.direction})")
     elif args.view == "frequency":
-        of = args.of or "motions"
+        of = args.of or FREQUENCY_OF
         rows = frequency(kb, of, args.top, args.count)
         _emit(args.format, ("label", "count"), rows,
               lambda: [f"{of} by {args.count}", *(f"{count:>7}  {label}" for label, count in rows)])

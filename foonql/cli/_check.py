@@ -24,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run_check(args: argparse.Namespace) -> int:
     """Check every file named by ``args.paths``; return 1 if any has an error, else 0."""
-    from foonql.formats import check_foon, iter_foon_files
+    from foonql import check_foon, iter_foon_files
 
     files = list(iter_foon_files(args.paths))
     if not files:

@@ -15,7 +15,7 @@ from foonql.errors import FoonValueError
 from foonql.wording import counted
 
 if TYPE_CHECKING:
-    from foonql.model import FunctionalUnit
+    from foonql import FunctionalUnit
 
 __all__ = ["register", "run_draw", "parse_positions"]
 
@@ -56,7 +56,7 @@ def parse_positions(text: str) -> frozenset[int]:
 
 
 def _units_of(args: argparse.Namespace) -> list[FunctionalUnit]:
-    from foonql.formats import read_subgraph
+    from foonql import read_subgraph
 
     if args.source is not None and Path(args.source).is_file():
         return list(read_subgraph(args.source).units)
@@ -74,7 +74,7 @@ def _units_of(args: argparse.Namespace) -> list[FunctionalUnit]:
 
 def run_draw(args: argparse.Namespace) -> int:
     """Draw the selected units to ``args.output``."""
-    from foonql.analysis import draw_units, select_units
+    from foonql import draw_units, select_units
 
     units = select_units(_units_of(args), motion=args.motion, object=args.object, positions=args.units)
     title = args.title if args.title is not None else (args.source or "")

@@ -8,13 +8,13 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from foonql.choices import EXPORT_FORMATS, EXPORT_SUFFIXES
+from foonql.choices import DATASET_NAMES, EXPORT_FORMATS, EXPORT_SUFFIXES
 from foonql.cli._paths import STDOUT, output_file_or_stdout
 from foonql.errors import FoonValueError
 from foonql.wording import counted
 
 if TYPE_CHECKING:
-    from foonql.kb import KnowledgeBase
+    from foonql import KnowledgeBase
 
 __all__ = ["register", "add_kb_option", "open_kb_from_args"]
 
@@ -30,16 +30,16 @@ def add_kb_option(parser: argparse.ArgumentParser) -> None:
 
 def open_kb_from_args(args: argparse.Namespace) -> KnowledgeBase:
     """The knowledge base ``--kb`` names, or the embedded recipes in memory."""
-    from foonql import kb as knowledge
+    import foonql
 
-    return knowledge.default_kb() if args.kb is None else knowledge.open_kb(args.kb)
+    return foonql.default_kb() if args.kb is None else foonql.open_kb(args.kb)
 
 
 def _run_load(args: argparse.Namespace) -> int:
-    from foonql import kb as knowledge
+    import foonql
 
-    with knowledge.open_kb(args.kb) as kb:
-        report = knowledge.load(kb, args.paths)
+    with foonql.open_kb(args.kb) as kb:
+        report = foonql.load(kb, args.paths)
         print(f"{counted(report.units_read, 'unit')} read from {counted(report.sources, 'source')}: "
               f"{report.units_added} new, {report.units_known} already known; "
               f"{counted(report.nodes_added, 'new object node')}; {counted(kb.unit_count(), 'unit')} in {kb.location}")
@@ -47,10 +47,10 @@ def _run_load(args: argparse.Namespace) -> int:
 
 
 def _run_stats(args: argparse.Namespace) -> int:
-    from foonql import kb as knowledge
+    import foonql
 
     with open_kb_from_args(args) as kb:
-        counts = knowledge.stats(kb)
+        counts = foonql.stats(kb)
     if args.format == "json":
         print(json.dumps(counts))
     else:
@@ -80,20 +80,20 @@ def export_format(fmt: str | None, output: Path | str) -> str:
 
 
 def _run_export(args: argparse.Namespace) -> int:
-    from foonql import kb as knowledge
+    import foonql
 
     fmt = export_format(args.format, args.output)
     with open_kb_from_args(args) as kb:
         if args.output == STDOUT:
-            sys.stdout.write(knowledge.export_text(kb, fmt))
+            sys.stdout.write(foonql.export_text(kb, fmt))
         else:
-            knowledge.export(kb, fmt, args.output)
+            foonql.export(kb, fmt, args.output)
             print(f"wrote {args.output} ({fmt}{'' if args.format else ', from its suffix'})", file=sys.stderr)
     return 0
 
 
 def _run_validate(args: argparse.Namespace) -> int:
-    from foonql.rdf.validate import validate_kb
+    from foonql import validate_kb
 
     with open_kb_from_args(args) as kb:
         results = validate_kb(kb)
@@ -105,13 +105,13 @@ def _run_validate(args: argparse.Namespace) -> int:
 
 
 def _run_datasets(args: argparse.Namespace) -> int:
-    from foonql import kb as knowledge
+    import foonql
 
-    for name in knowledge.DATASET_NAMES:
+    for name in DATASET_NAMES:
         if args.rebuild:
-            print(f"wrote {knowledge.write_dataset_dump(name)}")
+            print(f"wrote {foonql.write_dataset_dump(name)}")
         else:
-            print(f"{name:10} {knowledge.dataset_dir(name)}")
+            print(f"{name:10} {foonql.dataset_dir(name)}")
     return 0
 
 

@@ -15,7 +15,7 @@ from foonql.errors import MotionError
 from foonql.wording import counted
 
 if TYPE_CHECKING:
-    from foonql.motion import MotionModel
+    from foonql import MotionModel
 
 __all__ = ["register", "parse_at", "run_list", "run_fit", "run_generate", "run_regenerate"]
 
@@ -93,13 +93,13 @@ def parse_at(text: str) -> tuple[int, dict[str, float]]:
 
 
 def _directory(args: argparse.Namespace) -> Path:
-    from foonql.motion import motions_dir
+    from foonql import motions_dir
 
     return motions_dir() if args.motions is None else args.motions
 
 
 def _describe(model: MotionModel) -> str:
-    from foonql.motion import DEGREES
+    from foonql import DEGREES
 
     harmonics = " ".join(f"{name}:{m}" for name, m in zip(DEGREES, model.n_harmonics.tolist()))
     return (f"{model.motion_type}: T={model.length}, {counted(model.n_trials, 'trial')}, M {harmonics}, "
@@ -108,7 +108,7 @@ def _describe(model: MotionModel) -> str:
 
 def run_list(args: argparse.Namespace) -> int:
     """Print one line per model of the library."""
-    from foonql.motion import load_library
+    from foonql import load_library
 
     for model in load_library(_directory(args)):
         aliases = f" (also {', '.join(model.aliases)})" if model.aliases else ""
@@ -132,8 +132,8 @@ def _each(types: Sequence[str], work: Callable[[str], MotionModel], verb: str) -
 
 def run_fit(args: argparse.Namespace) -> int:
     """Refit the named types (or all) from their stored demonstrations."""
-    from foonql.motion import load_library
-    from foonql.motion.library import refit_motion
+    from foonql import load_library
+    from foonql import refit_motion
 
     directory = _directory(args)
     if args.all == bool(args.types):
@@ -153,8 +153,8 @@ def run_fit(args: argparse.Namespace) -> int:
 
 def run_regenerate(args: argparse.Namespace) -> int:
     """Remake demonstrations and models of the named types (default: all demonstrated types)."""
-    from foonql.motion import MOTION_SPECS
-    from foonql.motion.library import regenerate_motion
+    from foonql import MOTION_SPECS
+    from foonql import regenerate_motion
 
     unknown = [name for name in args.types if name not in MOTION_SPECS]
     if unknown:
@@ -167,9 +167,9 @@ def run_regenerate(args: argparse.Namespace) -> int:
 
 def run_generate(args: argparse.Namespace) -> int:
     """Generate one trajectory; write its CSV (and optionally a plot)."""
-    from foonql.motion import load_library
-    from foonql.motion.generate import generate_trajectory
-    from foonql.motion.trajectory import format_csv, write_csv
+    from foonql import load_library
+    from foonql import generate_trajectory
+    from foonql import format_csv, write_csv
 
     model = load_library(_directory(args)).lookup(args.type)
     constraints: dict[int, dict[str, float]] = {}
@@ -182,7 +182,7 @@ def run_generate(args: argparse.Namespace) -> int:
         write_csv(trajectory, args.output)
         print(f"wrote {args.output} ({counted(len(trajectory), 'step')} of {model.motion_type})")
     if args.plot is not None:
-        from foonql.motion.plot import plot_generation  # matplotlib only when a plot is asked for
+        from foonql import plot_generation  # matplotlib only when a plot is asked for
 
         plot_generation(model, trajectory, args.plot)
         if args.output is not None:

@@ -14,7 +14,7 @@ from foonql.wording import counted
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from foonql.normalize import DuplicateReport, LabelIndex
+    from foonql import DuplicateReport, LabelIndex
 
 __all__ = ["register", "run_normalize", "run_duplicates"]
 
@@ -66,21 +66,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _write_proposals(report: DuplicateReport, path: Path, min_active: float) -> None:
-    from foonql.normalize import generate_proposals
+    from foonql import generate_proposals
 
     with open(path, "w", encoding="utf-8", newline="\n") as file:
         file.writelines(line + "\n" for line in generate_proposals(report, min_active=min_active))
 
 
 def _find(index: LabelIndex, args: argparse.Namespace, kinds: tuple[str, ...] = ("object", "motion")) -> DuplicateReport:
-    from foonql.normalize import find_duplicates, open_wordnet
+    from foonql import find_duplicates, open_wordnet
 
     return find_duplicates(index, open_wordnet(use=not args.no_wordnet), kinds=kinds, min_score=args.min_score)
 
 
 def run_normalize(args: argparse.Namespace) -> int:
     """Normalise ``args.paths`` into ``args.output``; print a summary and the readers' warnings."""
-    from foonql.normalize import INDEX_FILE, RECORDS_FILE, normalize_files, read_aliases, read_index
+    from foonql import INDEX_FILE, RECORDS_FILE, normalize_files, read_aliases, read_index
 
     aliases = read_aliases(args.aliases) if args.aliases else None
     base = read_index(args.index) if args.index else None
@@ -114,13 +114,13 @@ def _print_text(report: DuplicateReport) -> None:
 
 def run_duplicates(args: argparse.Namespace) -> int:
     """Report the proposed aliases of ``args.paths`` as text or JSON; write them with ``-o``."""
-    from foonql.normalize import build_index, read_aliases, read_inputs
+    from foonql import build_label_index, read_aliases, read_inputs
 
     aliases = read_aliases(args.aliases) if args.aliases else None
     inputs = read_inputs(args.paths)
     if args.output is not None and args.output.resolve() in {path.resolve() for path, _ in inputs}:
         raise FoonValueError(f"refusing to overwrite the input {args.output}")
-    index = build_index([subgraph for _, subgraph in inputs], aliases=aliases)
+    index = build_label_index([subgraph for _, subgraph in inputs], aliases=aliases)
     report = _find(index, args, tuple(dict.fromkeys(args.kind or ("object", "motion"))))
     if args.format == "json":
         print(json.dumps({"wordnet_used": report.wordnet_used, "wordnet_note": report.wordnet_note,

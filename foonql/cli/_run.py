@@ -14,8 +14,8 @@ from foonql.cli._load import add_kb_option, open_kb_from_args
 from foonql.errors import FoonValueError
 
 if TYPE_CHECKING:
-    from foonql.query.results import StatementResult
-    from foonql.query.session import Session
+    from foonql import StatementResult
+    from foonql import Session
 
 __all__ = ["register", "run_run", "read_script", "open_session", "print_results"]
 
@@ -57,7 +57,7 @@ def read_script(name: str) -> tuple[str, str, Path]:
 
 def open_session(args: argparse.Namespace, base_dir: Path, **options) -> Session:
     """A session on the knowledge base ``--kb`` names, with paths from ``base_dir``."""
-    from foonql.query.session import Session
+    from foonql import Session
 
     return Session(open_kb_from_args(args), getattr(args, "writable", False), base_dir, **options)
 

@@ -33,7 +33,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def run_simulate(args: argparse.Namespace) -> int:
     """Run the script, write the report, and say how the simulated steps went."""
-    from foonql.sim import write_report  # loads pybullet
+    from foonql import write_report  # loads pybullet
 
     text, source, base_dir = read_script(args.script)
     session = open_session(args, base_dir, frames_dir=args.frames)

@@ -13,7 +13,7 @@ from foonql.cli._run import read_script
 from foonql.errors import FoonqlError, FoonValueError
 
 if TYPE_CHECKING:
-    from foonql.rdf import KnowledgeBase
+    from foonql import KnowledgeBase
 
 __all__ = ["register", "run_test", "script_files", "FileOutcome", "check_file"]
 
@@ -63,7 +63,7 @@ def check_file(path: Path, kb: KnowledgeBase | None = None) -> FileOutcome:
 
     ``kb`` None gives the script a fresh knowledge base of the embedded recipes.
     """
-    from foonql.query.session import Session
+    from foonql import Session
 
     outcome = FileOutcome(path)
     try:
@@ -84,9 +84,9 @@ def run_test(args: argparse.Namespace) -> int:
     files = list(script_files(args.paths))
     if not files:
         raise FoonValueError(f"no .fql files in {', '.join(args.paths)}")
-    from foonql import kb as knowledge
+    import foonql
 
-    shared = None if args.kb is None else knowledge.open_kb(args.kb)
+    shared = None if args.kb is None else foonql.open_kb(args.kb)
     passed = failed = 0
     for path in files:
         outcome = check_file(path, shared)

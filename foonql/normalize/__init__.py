@@ -1,7 +1,7 @@
 """Label consistency: the main index, relabelled subgraphs, the records file, WordNet duplicates.
 
 The consistency parser of the FOON paper (section "Merging Subgraphs"):
-:func:`build_index` gives every object, state and motion label one id,
+:func:`build_label_index` gives every object, state and motion label one id,
 :func:`relabel_subgraph` rewrites subgraphs with those ids and the labels
 of the user's alias file, and the records file lists every change.
 :func:`find_duplicates` proposes aliases (plurals, stems, WordNet synonyms,
@@ -28,7 +28,7 @@ from foonql.normalize.index import (
     STATE,
     LabelIndex,
     Occurrence,
-    build_index,
+    build_label_index,
     generate_index,
     iter_labels,
     parse_index,
@@ -51,7 +51,7 @@ from foonql.normalize.wordnet import LEXNAMES, WordNet, build_wordnet_corpus, ca
 __all__ = [
     "Aliases", "alias_line", "parse_aliases", "read_aliases",
     "SENSE_LEXNAMES", "DuplicateReport", "Evidence", "Proposal", "find_duplicates", "generate_proposals", "label_stems", "wu_palmer",
-    "INDEX_HEADER", "KINDS", "MOTION", "OBJECT", "STATE", "LabelIndex", "Occurrence", "build_index",
+    "INDEX_HEADER", "KINDS", "MOTION", "OBJECT", "STATE", "LabelIndex", "Occurrence", "build_label_index",
     "generate_index", "iter_labels", "parse_index", "read_index", "write_index",
     "INDEX_FILE", "RECORDS_FILE", "NormalizeResult", "normalize_files", "read_inputs",
     "CHANGE_KINDS", "RECORD_HEADER", "Change", "generate_records", "parse_records", "read_records",

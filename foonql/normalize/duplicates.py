@@ -274,7 +274,7 @@ def find_duplicates(index: LabelIndex, wordnet: WordNet | None = None, *, kinds:
     Parameters
     ----------
     index : LabelIndex
-        The labels and their counts (:func:`~foonql.normalize.build_index`).
+        The labels and their counts (:func:`~foonql.normalize.build_label_index`).
     wordnet : WordNet, optional
         WordNet lookups (:func:`~foonql.normalize.open_wordnet`); without
         it, or when it is not available, only the stem, spelling and

@@ -46,7 +46,7 @@ __all__ = [
     "Occurrence",
     "LabelIndex",
     "iter_labels",
-    "build_index",
+    "build_label_index",
     "parse_index",
     "read_index",
     "generate_index",
@@ -135,7 +135,7 @@ def _assign(seen: dict[str, Counter], counts: Counter, id_field: set[str], base:
     return dict(sorted(ids.items(), key=lambda item: item[1]))
 
 
-def build_index(subgraphs: Iterable[Subgraph], *, aliases: Aliases | None = None,
+def build_label_index(subgraphs: Iterable[Subgraph], *, aliases: Aliases | None = None,
                 base: LabelIndex | None = None) -> LabelIndex:
     """The index of every label of ``subgraphs``, after ``aliases``, keeping the ids of ``base``.
 
@@ -153,7 +153,7 @@ def build_index(subgraphs: Iterable[Subgraph], *, aliases: Aliases | None = None
     --------
     >>> from foonql.formats import parse_foon
     >>> sub = parse_foon("O5\\tegg\\t1\\nS2\\twhole\\nM7\\tcrack\\nO\\tegg\\t0\\nS3\\tcracked\\n//")
-    >>> build_index([sub]).ids
+    >>> build_label_index([sub]).ids
     {'object': {'egg': 5}, 'state': {'whole': 2, 'cracked': 3}, 'motion': {'crack': 7}}
     """
     index = LabelIndex()

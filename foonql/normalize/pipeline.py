@@ -18,7 +18,7 @@ from foonql.errors import FoonValueError
 from foonql.formats import iter_foon_files, read_subgraph, write_foon, write_foon_json
 from foonql.model import Subgraph
 from foonql.normalize.aliases import Aliases
-from foonql.normalize.index import LabelIndex, build_index, write_index
+from foonql.normalize.index import LabelIndex, build_label_index, write_index
 from foonql.normalize.records import Change, write_records
 from foonql.normalize.relabel import relabel_subgraph
 from foonql.progress import progress
@@ -115,7 +115,7 @@ def normalize_files(sources: str | os.PathLike | Iterable[str | os.PathLike], ou
     outputs = check_outputs(source_list, [path for path, _ in read], out_dir,
                             [out_dir / INDEX_FILE, out_dir / RECORDS_FILE, *map(Path, extra_outputs)])
     subgraphs = [subgraph for _, subgraph in read]
-    index = build_index(subgraphs, aliases=aliases, base=base)
+    index = build_label_index(subgraphs, aliases=aliases, base=base)
     out_dir.mkdir(parents=True, exist_ok=True)
     changes: list[Change] = []
     for (path, subgraph), output in progress(list(zip(read, outputs)), len(outputs), "writing", enabled=progress_bar):

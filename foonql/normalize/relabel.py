@@ -95,10 +95,10 @@ def relabel_subgraph(subgraph: Subgraph, index: LabelIndex, aliases: Aliases | N
     Examples
     --------
     >>> from foonql.formats import parse_foon
-    >>> from foonql.normalize import build_index, parse_aliases
+    >>> from foonql.normalize import build_label_index, parse_aliases
     >>> sub = parse_foon("O\\ttomatoes\\t1\\nS\\twhole\\nM\\tslice\\nO\\ttomatoes\\t1\\nS\\tsliced\\n//", "a.txt")
     >>> aliases = parse_aliases("object\\ttomatoes\\ttomato")
-    >>> new, changes = relabel_subgraph(sub, build_index([sub], aliases=aliases), aliases)
+    >>> new, changes = relabel_subgraph(sub, build_label_index([sub], aliases=aliases), aliases)
     >>> print(new.units[0])
     tomato (whole) -[slice]-> tomato (sliced)
     >>> [(c.kind, c.old_label, c.new_label, c.new_id, c.initial_state, c.final_state) for c in changes][:2]

@@ -10,9 +10,14 @@ result. ``quote_string(text)`` writes any text as a FoonQL string literal and
 
 from foonql.query import ast
 from foonql.query.parse import parse_object, parse_query, parse_states
-from foonql.query.render import render_object
+from foonql.query.render import render_object, step_command
+from foonql.query.results import StatementResult
 from foonql.query.session import Session
-from foonql.query.tokens import quote_string, tokenize
+from foonql.query.statements.export import StatsResult
+from foonql.query.statements.make import MakeResult
+from foonql.query.statements.simulate import SimulateResult
+from foonql.query.tokens import is_keyword, quote_string, tokenize
 
 __all__ = ["Session", "ast", "parse_object", "parse_query", "parse_states", "quote_string", "render_object",
-           "tokenize"]
+           "step_command", "tokenize", "is_keyword", "StatementResult", "MakeResult", "SimulateResult",
+           "StatsResult"]

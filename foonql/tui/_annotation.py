@@ -17,19 +17,29 @@ from collections import Counter
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from foonql.errors import FoonValueError
-from foonql.formats import generate_foon, validate_foon, write_foon
-from foonql.kb import load
-from foonql.model import FoonNetwork, FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State, Subgraph
-from foonql.model import normalize_label
-from foonql.rdf import KnowledgeBase, MergeReport
+from foonql import (
+    FoonNetwork,
+    FunctionalUnit,
+    KnowledgeBase,
+    MergeReport,
+    MotionNode,
+    ObjectNode,
+    ObjectRef,
+    State,
+    Subgraph,
+    generate_foon,
+    load,
+    normalize_label,
+    validate_foon,
+    write_foon,
+)
+from foonql import parse_states as read_states
+from foonql.errors import FoonqlError, FoonValueError
 
 __all__ = ["LABEL_KINDS", "LabelVocabulary", "AnnotationDraft", "parse_states", "object_ref", "save_draft"]
 
 LABEL_KINDS = ("object", "state", "motion")
-_STATE_ITEM = re.compile(r"""\s*(?P<label>[^,{}\[\]]+?)\s*
-    (?:\{(?P<ingredients>[^{}\[\]]*)\}|\[(?P<related>[^{}\[\]]*)\])?   # {a, b} or [object]
-    \s*(?:,|$)""", re.VERBOSE)
+_EMPTY_ITEMS = re.compile(r"(?<=[{,])\s*,|,\s*(?=})")
 _PENDING_MOTION = "(motion?)"
 
 
@@ -75,22 +85,20 @@ class LabelVocabulary:
 
 
 def parse_states(text: str) -> tuple[State, ...]:
-    """States written as in FOON's notation, comma-separated: ``chopped, in [bowl], contains {salt, oil}``.
+    """States in FoonQL's object notation, comma-separated: ``chopped, in [bowl], contains {salt, oil}``.
+
+    The notation of an object's parentheses in FoonQL (:func:`foonql.parse_states`): a label
+    may be several bare words, a label with other characters is quoted; FOON's empty
+    ingredient entries (``{,salt}``) are dropped.
 
     >>> [str(state) for state in parse_states("sliced, on [cutting board], seasoned {salt,pepper}")]
     ['sliced', 'on [cutting board]', 'seasoned {pepper,salt}']
     """
-    states, position = [], 0
-    text = text.strip()
-    while position < len(text):
-        match = _STATE_ITEM.match(text, position)
-        if match is None or match.end() == position:
-            raise FoonValueError(f"cannot read the states from {text[position:]!r}: "
-                                 "write label, label {ingredient, ...} or label [object], comma-separated")
-        ingredients = match["ingredients"]
-        states.append(State(match["label"], frozenset((ingredients or "").split(",")), match["related"]))
-        position = match.end()
-    return tuple(states)
+    try:
+        literals = read_states(_EMPTY_ITEMS.sub("", text), "states")
+    except FoonqlError as error:
+        raise FoonValueError(f"cannot read the states from {text.strip()!r}: {error.message}") from None
+    return tuple(State(literal.label, frozenset(literal.ingredients), literal.related) for literal in literals)
 
 
 def object_ref(label: str, states: str = "", ingredients: str = "", container: str = "",

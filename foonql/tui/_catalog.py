@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from foonql.algorithms import RetrievalIndex, build_index
-from foonql.model import FoonNetwork, FunctionalUnit, ObjectNode, normalize_label
-from foonql.rdf import KnowledgeBase
+from foonql import RetrievalIndex, build_index
+from foonql import FoonNetwork, FunctionalUnit, ObjectNode, normalize_label
+from foonql import KnowledgeBase
 
 __all__ = ["CATEGORIES", "Catalog", "unit_title"]
 

@@ -20,12 +20,12 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.widgets import Footer, Header, Static, TabbedContent, TabPane
 
-from foonql.analysis import centrality, frequency
+from foonql import centrality, frequency
 from foonql.errors import FoonqlError
-from foonql.kb import default_kb, open_kb, stats
-from foonql.query.results import SimulateResult
-from foonql.query.session import Session
-from foonql.rdf import KnowledgeBase
+from foonql import default_kb, open_kb, stats
+from foonql import SimulateResult
+from foonql import Session
+from foonql import KnowledgeBase
 from foonql.tui._annotation import LabelVocabulary, save_draft
 from foonql.tui._catalog import Catalog
 from foonql.tui.widgets import (
@@ -225,12 +225,10 @@ class FoonqlApp(App[None]):
                  frequency_options: dict | None) -> None:
         if centrality_options is not None:
             options = dict(centrality_options)
-            self._call_reporting(panel.show_centrality, lambda: centrality(
-                self.kb, options["measure"], options["level"], options["top"], 0, options["direction"]))
+            self._call_reporting(panel.show_centrality, lambda: centrality(self.kb, **options))
         if frequency_options is not None:
             options = dict(frequency_options)
-            self._call_reporting(panel.show_frequency, lambda: frequency(
-                self.kb, options["of"], options["top"], options["count"]))
+            self._call_reporting(panel.show_frequency, lambda: frequency(self.kb, **options))
 
     def _call_reporting(self, show: Callable, compute: Callable) -> None:
         """``show(compute())`` on the screen, or ``show([], error)`` when it fails."""

@@ -42,7 +42,7 @@ def test_foon111_from_a_store_folder(capsys, foon111_store, tmp_path):
 
 
 def test_centrality_text_lists_top_and_bottom(capsys):
-    code, out, _ = _run(capsys, "analyse", "centrality", "--measure", "katz", "--top", "3")
+    code, out, _ = _run(capsys, "analyse", "centrality", "--measure", "katz", "--top", "3", "--bottom", "3")
     lines = out.splitlines()
     assert code == 0 and lines[0] == "katz centrality, level 1, undirected"
     assert len(lines) == 1 + 3 + 1 + 3 and lines[4] == "    ..."

@@ -10,7 +10,7 @@ from foonql.errors import FoonFormatError
 from foonql.formats import iter_foon_files, parse_foon, read_subgraph
 from foonql.normalize import (
     KINDS,
-    build_index,
+    build_label_index,
     generate_index,
     iter_labels,
     parse_aliases,
@@ -33,7 +33,7 @@ def _subgraphs():
 
 
 def test_ids_keep_the_majority_resolve_conflicts_and_number_new_labels_after_the_largest():
-    index = build_index(_subgraphs())
+    index = build_label_index(_subgraphs())
     assert index.ids["object"] == {"bowl": 5, "knife": 9, "salt": 10, "pepper": 11}
     # "mix" and "pour" both claim 3: mix occurs twice, so pour gets a new id after the largest taken.
     assert index.ids["motion"] == {"mix": 3, "pour": 4}
@@ -43,13 +43,13 @@ def test_ids_keep_the_majority_resolve_conflicts_and_number_new_labels_after_the
 
 def test_labels_that_files_write_with_ids_are_numbered_before_ingredient_only_labels():
     sub = parse_foon("O\tcup\t0\nS\tcontains\t{tea,sugar}\nM\tstir\nO\tspoon\t1\nS\twet\n//", "t.txt")
-    index = build_index([sub])
+    index = build_label_index([sub])
     assert index.ids["object"] == {"cup": 0, "spoon": 1, "sugar": 2, "tea": 3}
 
 
 def test_the_index_covers_every_label_of_foon111_and_recipes_with_one_id_each(foon111_dir, recipes_dir):
     subgraphs = [read_subgraph(path) for path in iter_foon_files([foon111_dir, recipes_dir])]
-    index = build_index(subgraphs)
+    index = build_label_index(subgraphs)
     labels = defaultdict(set)
     for subgraph in subgraphs:
         for occurrence in iter_labels(subgraph):
@@ -66,26 +66,26 @@ def test_the_index_covers_every_label_of_foon111_and_recipes_with_one_id_each(fo
 
 def test_aliases_merge_labels_and_their_ids_before_numbering():
     aliases = parse_aliases("object\tknife\tbowl\n")
-    index = build_index(_subgraphs(), aliases=aliases)
+    index = build_label_index(_subgraphs(), aliases=aliases)
     assert "knife" not in index.ids["object"] and index.ids["object"]["bowl"] == 5
     assert index.counts["object"]["bowl"] == 8
 
 
 def test_a_base_index_keeps_its_ids_and_its_labels():
     base = parse_index("kind\tid\tlabel\tcount\nobject\t40\tknife\t1\nobject\t41\tcleaver\t1\nmotion\t3\tpour\t1\n")
-    index = build_index(_subgraphs(), base=base)
+    index = build_label_index(_subgraphs(), base=base)
     assert index.ids["object"] == {"bowl": 5, "knife": 40, "cleaver": 41, "salt": 42, "pepper": 43}
     assert index.ids["motion"] == {"pour": 3, "mix": 4}
 
 
 def test_building_again_from_consistent_ids_gives_the_same_index():
-    index = build_index(_subgraphs())
+    index = build_label_index(_subgraphs())
     rewritten = [relabel_subgraph(subgraph, index)[0] for subgraph in _subgraphs()]
-    assert build_index(rewritten).ids == index.ids
+    assert build_label_index(rewritten).ids == index.ids
 
 
 def test_the_index_file_round_trips(tmp_path):
-    index = build_index(_subgraphs())
+    index = build_label_index(_subgraphs())
     write_index(index, tmp_path / "index.tsv")
     lines = (tmp_path / "index.tsv").read_text().splitlines()
     assert lines[0] == "kind\tid\tlabel\tcount" and lines[1] == "object\t5\tbowl\t6"

@@ -14,7 +14,7 @@ from foonql.normalize import (
     LEXNAMES,
     SENSE_LEXNAMES,
     WordNet,
-    build_index,
+    build_label_index,
     build_wordnet_corpus,
     find_duplicates,
     open_wordnet,
@@ -88,7 +88,7 @@ def test_wu_palmer_takes_the_best_common_hypernym():
 
 
 def _made_up_index():
-    return build_index([parse_foon(MADE_UP, "made_up.txt")])
+    return build_label_index([parse_foon(MADE_UP, "made_up.txt")])
 
 
 def test_without_wordnet_the_stem_rules_still_run_and_the_report_says_so(foon111_dir):
@@ -98,7 +98,7 @@ def test_without_wordnet_the_stem_rules_still_run_and_the_report_says_so(foon111
     assert pairs[("object", "tomatoes", "tomato")].evidence[0].rule == "stem"
     assert ("object", "knives", "knife") not in pairs  # Snowball: knive, knife; WordNet is needed
     subgraphs = [read_subgraph(path) for path in iter_foon_files(foon111_dir)]
-    report = find_duplicates(build_index(subgraphs), None)
+    report = find_duplicates(build_label_index(subgraphs), None)
     found = {(p.alias, p.canonical): p.evidence[0] for p in report.proposals}
     assert found[("cinammon", "cinnamon")].rule == "spelling"
     assert found[("egg yolk and white", "egg white and yolk")].rule == "word order"
@@ -166,7 +166,7 @@ def test_duplicates_with_wordnet_find_plurals_synonyms_and_close_senses(wordnet)
 @pytest.mark.slow
 def test_duplicates_on_foon111_find_its_real_synonyms_and_slips(wordnet, foon111_dir):
     subgraphs = [read_subgraph(path) for path in iter_foon_files(foon111_dir)]
-    report = find_duplicates(build_index(subgraphs), wordnet)
+    report = find_duplicates(build_label_index(subgraphs), wordnet)
     found = {(p.alias, p.canonical): p for p in report.proposals}
     assert found[("coriander", "cilantro")].evidence[0].rule == "synonym"
     assert found[("chicken stock", "chicken broth")].evidence[0].rule == "synonym"

@@ -14,7 +14,17 @@ from textual.reactive import reactive
 from textual.widget import Widget
 from textual.widgets import Button, DataTable, Input, Label, Select
 
-from foonql.analysis import COUNTS, DIRECTIONS, FREQUENCY_KINDS, MEASURES, CentralityRow
+from foonql import CentralityRow
+from foonql.choices import (
+    ANALYSIS_TOP,
+    CENTRALITY_DIRECTION,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+    FREQUENCY_COUNT,
+    FREQUENCY_COUNTS,
+    FREQUENCY_KINDS,
+    FREQUENCY_OF,
+)
 
 __all__ = ["BarChart", "AnalysisPanel", "bar"]
 
@@ -91,9 +101,9 @@ class AnalysisPanel(Horizontal):
     def compose(self) -> ComposeResult:
         with Vertical(classes="analysis-side"):
             with Horizontal(classes="analysis-controls"):
-                yield _choice("measure", [(m, m) for m in MEASURES], "katz")
+                yield _choice("measure", [(m, m) for m in CENTRALITY_MEASURES], "katz")
                 yield _choice("level", [(f"level {n}", n) for n in (1, 2, 3)], 1)
-                yield _choice("direction", [(d, d) for d in DIRECTIONS], "undirected")
+                yield _choice("direction", [(d, d) for d in CENTRALITY_DIRECTIONS], CENTRALITY_DIRECTION)
                 yield Button("Centrality", id="run-centrality", compact=True)
             with VerticalScroll():
                 yield Label("Object centrality", classes="pane-title")
@@ -101,9 +111,9 @@ class AnalysisPanel(Horizontal):
                 yield DataTable(id="centrality-table", zebra_stripes=True)
         with Vertical(classes="analysis-side"):
             with Horizontal(classes="analysis-controls"):
-                yield _choice("of", [(k, k) for k in FREQUENCY_KINDS], "motions")
-                yield _choice("count", [(f"by {c}", c) for c in COUNTS], "units")
-                yield Input("10", placeholder="top", id="top", type="integer", compact=True)
+                yield _choice("of", [(k, k) for k in FREQUENCY_KINDS], FREQUENCY_OF)
+                yield _choice("count", [(f"by {c}", c) for c in FREQUENCY_COUNTS], FREQUENCY_COUNT)
+                yield Input(str(ANALYSIS_TOP), placeholder="top", id="top", type="integer", compact=True)
                 yield Button("Frequency", id="run-frequency", compact=True)
             with VerticalScroll():
                 yield Label("Frequency", classes="pane-title")
@@ -112,7 +122,7 @@ class AnalysisPanel(Horizontal):
 
     def _top(self) -> int:
         text = self.query_one("#top", Input).value
-        return max(1, int(text)) if text.strip().isdigit() else 10
+        return max(1, int(text)) if text.strip().isdigit() else ANALYSIS_TOP
 
     def centrality_options(self) -> dict:
         return {"measure": self.query_one("#measure", Select).value, "level": self.query_one("#level", Select).value,

@@ -13,7 +13,7 @@ from textual.suggester import Suggester, SuggestFromList
 from textual.widgets import Button, Checkbox, Input, Label, Static
 
 from foonql.errors import FoonqlError
-from foonql.rdf import MergeReport
+from foonql import MergeReport
 from foonql.tui._annotation import (
     AnnotationDraft,
     LabelVocabulary,

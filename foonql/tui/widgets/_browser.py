@@ -9,7 +9,7 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Input, Label, Tree
 from textual.widgets.tree import TreeNode
 
-from foonql.model import FunctionalUnit, ObjectNode, ObjectRef
+from foonql import FunctionalUnit, ObjectNode, ObjectRef
 from foonql.wording import counted
 from foonql.tui._catalog import CATEGORIES, Catalog, unit_title
 

@@ -10,7 +10,7 @@ from textual.message import Message
 from textual.widgets import TextArea
 from textual.widgets.text_area import Selection
 
-from foonql.query.tokens import is_keyword, tokenize
+from foonql import is_keyword, tokenize
 
 __all__ = ["QueryEditor", "highlight_spans"]
 

@@ -11,7 +11,7 @@ from textual.timer import Timer
 from textual.widgets import Static
 
 from foonql.errors import FoonqlError
-from foonql.query.results import MakeResult, StatementResult
+from foonql import MakeResult, StatementResult
 from foonql.tui.widgets._query_editor import QueryEditor
 from foonql.tui.widgets._results import ResultsView
 

@@ -10,8 +10,8 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Label, OptionList, Tree
 from textual.widgets.tree import TreeNode
 
-from foonql.model import ObjectNode, TaskTree
-from foonql.query.render import step_command
+from foonql import ObjectNode, TaskTree
+from foonql import step_command
 
 __all__ = ["TaskTreeView", "step_producers"]
 
