@@ -59,7 +59,8 @@ def open_session(args: argparse.Namespace, base_dir: Path, **options) -> Session
     """A session on the knowledge base ``--kb`` names, with paths from ``base_dir``."""
     from foonql import Session
 
-    return Session(open_kb_from_args(args), getattr(args, "writable", False), base_dir, **options)
+    kb = None if args.kb is None else open_kb_from_args(args)  # None: the embedded recipes, which say so
+    return Session(kb, getattr(args, "writable", False), base_dir, **options)
 
 
 def print_results(results: Iterable[StatementResult], fmt: str) -> list[StatementResult]:

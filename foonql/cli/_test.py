@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import tempfile
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,10 +26,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Run every .fql file (folders are searched recursively), report each failed "
                     "ASSERT with its file:line:col and what was found, and end with 'N passed, N failed' "
                     "(N counts assertions; a script stopped by an error counts as one failure). "
-                    "Without --kb each file starts from a fresh copy of the embedded recipes.",
+                    "Without --kb each file starts from a fresh copy of the embedded recipes; with --kb a "
+                    "persistent store is left as it was (LOAD and SPARQL updates refused) unless "
+                    "--writable. Files the scripts write (EXPORT, PLOT, TO, FRAMES) go under a "
+                    "temporary folder, removed afterwards, or under --output DIR/<script name>/.",
     )
     parser.add_argument("paths", nargs="+", metavar="PATH", help=".fql files or folders")
     add_kb_option(parser)
+    parser.add_argument("--writable", action="store_true",
+                        help="let the scripts change the --kb store (LOAD, SPARQL updates)")
+    parser.add_argument("--output", metavar="DIR", default=None,
+                        help="keep the files the scripts write, under DIR/<script name>/")
     parser.set_defaults(func=run_test)
 
 
@@ -58,25 +66,36 @@ class FileOutcome:
         return len(self.failures) + (self.error is not None)
 
 
-def check_file(path: Path, kb: KnowledgeBase | None = None) -> FileOutcome:
+def check_file(path: Path, kb: KnowledgeBase | None = None, output_dir: Path | None = None,
+               writable: bool = False) -> FileOutcome:
     """Run one script to its end (or its first error), counting its assertions.
 
-    ``kb`` None gives the script a fresh knowledge base of the embedded recipes.
+    ``kb`` None gives the script a fresh knowledge base of the embedded recipes;
+    a persistent ``kb`` is not changed unless ``writable``. The files the
+    script writes go under ``output_dir`` (by default a temporary folder,
+    removed afterwards).
     """
     from foonql import Session
 
     outcome = FileOutcome(path)
-    try:
-        text, source, base_dir = read_script(str(path))
-        for result in Session(kb, False, base_dir).iter_run(text, source):
-            if result.kind == "assert":
-                if result.passed:
-                    outcome.passed += 1
-                else:
-                    outcome.failures.append(result.failure())
-    except FoonqlError as error:
-        outcome.error = str(error)
+    with tempfile.TemporaryDirectory(prefix="foonql-test-") as scratch:
+        written = Path(scratch) if output_dir is None else output_dir
+        try:
+            text, source, base_dir = read_script(str(path))
+            session = Session(kb, writable, base_dir, guard_store=True, output_dir=written)
+            _count(session.iter_run(text, source), outcome)
+        except FoonqlError as error:
+            outcome.error = str(error)
     return outcome
+
+
+def _count(results, outcome: FileOutcome) -> None:
+    for result in results:
+        if result.kind == "assert":
+            if result.passed:
+                outcome.passed += 1
+            else:
+                outcome.failures.append(result.failure())
 
 
 def run_test(args: argparse.Namespace) -> int:
@@ -89,7 +108,8 @@ def run_test(args: argparse.Namespace) -> int:
     shared = None if args.kb is None else foonql.open_kb(args.kb)
     passed = failed = 0
     for path in files:
-        outcome = check_file(path, shared)
+        output_dir = None if args.output is None else Path(args.output) / path.stem
+        outcome = check_file(path, shared, output_dir, args.writable)
         status = "ok" if not outcome.failed else "FAILED"
         print(f"{path}: {status} ({outcome.passed} passed, {outcome.failed} failed)")
         for failure in outcome.failures:

@@ -170,3 +170,44 @@ def test_simulate_command(tmp_path, capsys):
     assert code == (1 if any(step["status"] == "failed" for step in data["runs"][0]["steps"]) else 0)
     assert data["runs"][0]["frames"] and (tmp_path / "frames" / "line-1").is_dir()
     assert "simulate water (in [drinking glass]) (seed 0)" in capsys.readouterr().out
+
+
+def test_test_leaves_a_persistent_store_as_it_was_unless_writable(tmp_path, capsys):
+    store = tmp_path / "kb"
+    assert main(["load", str(RECIPES / "glass_of_water.txt"), "--kb", str(store)]) == 0
+    toast = tmp_path / "toast.txt"
+    toast.write_text("O\tbread\t1\nS\tsliced\nM\ttoast\nO\ttoast\t0\t!\nS\tcrisp\n//\n", encoding="utf-8")
+    path = script(tmp_path, 'LOAD "toast.txt" ; STATS ;\nSPARQL "CLEAR ALL" ;\n', "t.fql")
+    capsys.readouterr()
+    assert main(["test", path, "--kb", str(store)]) == 1
+    out = capsys.readouterr().out
+    assert "LOAD would change a persistent knowledge base, and the session is read-only" in out
+    assert main(["stats", "--kb", str(store), "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["units"] == 2
+    assert main(["test", str(tmp_path / "t.fql"), "--kb", str(store), "--writable"]) == 0
+    capsys.readouterr()
+    assert main(["stats", "--kb", str(store), "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["triples"] == 0  # the script's update ran
+
+
+def test_test_writes_outputs_under_a_temporary_or_stated_folder(tmp_path, capsys):
+    scripts = tmp_path / "scripts"
+    scripts.mkdir()
+    script(scripts, 'EXPORT TURTLE TO "output/kb.ttl" ; PROJECTION TO "output/p" ;\n', "exchange.fql")
+    assert main(["test", str(scripts)]) == 0
+    assert not (scripts / "output").exists()
+    kept = tmp_path / "kept"
+    assert main(["test", str(scripts), "--output", str(kept)]) == 0
+    assert (kept / "exchange" / "output" / "kb.ttl").is_file()
+    assert not (scripts / "output").exists()
+
+
+def test_a_load_into_the_embedded_recipes_says_so_once(tmp_path, capsys):
+    water = quote_string(str(RECIPES / "glass_of_water.txt"))
+    path = script(tmp_path, f"LOAD {water} ; LOAD {water} ;")
+    assert main(["run", path]) == 0
+    out = capsys.readouterr().out
+    assert out.count("note: LOAD merged into the embedded recipes") == 1
+    assert "`--kb memory` starts from an empty knowledge base" in out
+    assert main(["run", path, "--kb", "memory", "--format", "json"]) == 0
+    assert "notes" not in capsys.readouterr().out

@@ -108,9 +108,10 @@ class MakeResult(StatementResult):
         if tree is None:
             lines = [f"{head}: not found",
                      f"  missing: {render_objects(self.missing) or 'nothing'}"]
+            why = " (the default kitchen holds only what no unit makes)" if self.kitchen == "kitchen" else ""
             for node, sources in self.made_elsewhere:
-                lines.append(f"  the kitchen lacks {render_object(node)}, which a unit makes "
-                             f"(in {', '.join(sources)}), so it is not in the default kitchen")
+                lines.append(f"  the kitchen lacks {render_object(node)}, which a unit of "
+                             f"{', '.join(sources)} makes{why}")
             if self.additions:
                 lines.append(f"  adding {render_objects(self.additions)} to the kitchen would make it:")
                 lines.append(f"    {self.retry()}")
