@@ -139,3 +139,15 @@ def test_states_are_written_as_in_foon_and_broken_ones_are_refused():
             assert "cannot read the states" in str(error)
         else:
             raise AssertionError(f"{broken!r} was read")
+
+
+async def test_compact_checkboxes_show_whether_they_are_checked(app):
+    async with app.run_test(size=SIZE) as pilot:
+        await _open(app, pilot)
+        goal = app.query_one("#obj-goal", Checkbox)
+        assert goal.render().plain.startswith("[ ]")
+        goal.focus()
+        await pilot.press("space")
+        assert goal.value and goal.render().plain.startswith("[x]")
+        await pilot.press("space")
+        assert not goal.value and goal.render().plain.startswith("[ ]")

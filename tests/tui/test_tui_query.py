@@ -113,3 +113,32 @@ def test_highlighting_knows_keywords_strings_numbers_and_comments():
         (0, 0, 4, "keyword"), (0, 5, 13, "string"), (0, 14, 17, "keyword"), (0, 18, 20, "number"),
         (0, 23, 30, "comment"), (1, 0, 6, "keyword"), (1, 7, 16, "string"), (2, 0, 5, "string"),
     ]
+
+
+async def test_the_editor_starts_empty_and_runs_only_what_is_typed(app):
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
+        editor = app.query_one(QueryEditor)
+        assert editor.text == "" and editor.cursor_location == (0, 0)
+        editor.focus()
+        for key in 'STATS ;':
+            await pilot.press("space" if key == " " else "semicolon" if key == ";" else key)
+        await pilot.press("ctrl+r")
+        await settle(app, pilot)
+        assert editor.text == "STATS ;"
+        assert app.query_one(ResultsView).query_one("#result-list", OptionList).option_count == 1
+
+
+async def test_f2_inserts_the_example_and_ctrl_a_selects_everything(app):
+    from foonql.tui.widgets import EXAMPLE_QUERY
+
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
+        editor = app.query_one(QueryEditor)
+        editor.focus()
+        await pilot.press("f2")
+        assert editor.text == EXAMPLE_QUERY
+        await pilot.press("ctrl+a")
+        assert editor.selected_text == EXAMPLE_QUERY
+        await pilot.press("delete")
+        assert editor.text == ""

@@ -3,8 +3,9 @@
 from foonql.tui.widgets._analysis import AnalysisPanel, BarChart, bar
 from foonql.tui.widgets._annotator import Annotator, LastItemSuggester
 from foonql.tui.widgets._browser import Browser
-from foonql.tui.widgets._query_editor import QueryEditor, highlight_spans
-from foonql.tui.widgets._query_pane import EXAMPLE_QUERY, QueryPane
+from foonql.tui.widgets._checkbox import StateCheckbox
+from foonql.tui.widgets._query_editor import EXAMPLE_QUERY, QueryEditor, highlight_spans
+from foonql.tui.widgets._query_pane import QueryPane
 from foonql.tui.widgets._results import ResultsView, result_table
 from foonql.tui.widgets._sim_log import STATUS_STYLES, SimulationLog
 from foonql.tui.widgets._task_tree_view import TaskTreeView, step_producers
@@ -21,6 +22,7 @@ __all__ = [
     "QueryPane",
     "ResultsView",
     "SimulationLog",
+    "StateCheckbox",
     "TaskTreeView",
     "bar",
     "highlight_spans",

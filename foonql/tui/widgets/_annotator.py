@@ -10,10 +10,11 @@ from textual.binding import Binding
 from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.message import Message
 from textual.suggester import Suggester, SuggestFromList
-from textual.widgets import Button, Checkbox, Input, Label, Static
+from textual.widgets import Button, Input, Label, Static
 
 from foonql.errors import FoonqlError
 from foonql import MergeReport
+from foonql.tui.widgets._checkbox import StateCheckbox
 from foonql.tui._annotation import (
     AnnotationDraft,
     LabelVocabulary,
@@ -104,8 +105,8 @@ class Annotator(Vertical):
                     yield from _field(name, title, placeholder)
                     yield Static("", id=f"{name}-note", classes="note")
                 with Horizontal(classes="form-row"):
-                    yield Checkbox("moved by the hand (motion identifier 1)", id="obj-moving", compact=True)
-                    yield Checkbox("goal", id="obj-goal", compact=True)
+                    yield StateCheckbox("moved by the hand (motion identifier 1)", id="obj-moving", compact=True)
+                    yield StateCheckbox("goal", id="obj-goal", compact=True)
                 with Horizontal(classes="form-row"):
                     yield Button("Add input ^n", id="add-input", compact=True)
                     yield Button("Add output ^o", id="add-output", compact=True)
@@ -185,8 +186,8 @@ class Annotator(Vertical):
         """Add the object of the form to the inputs or outputs of the unit being built."""
         try:
             ref = object_ref(self._value("obj-label"), self._value("obj-states"), self._value("obj-ingredients"),
-                             self._value("obj-container"), self.query_one("#obj-moving", Checkbox).value,
-                             self.query_one("#obj-goal", Checkbox).value)
+                             self._value("obj-container"), self.query_one("#obj-moving", StateCheckbox).value,
+                             self.query_one("#obj-goal", StateCheckbox).value)
         except FoonqlError as error:
             self.report(str(error), error=True)
             return
@@ -194,7 +195,7 @@ class Annotator(Vertical):
         for name, *_ in _FORM:
             self.query_one(f"#{name}", Input).value = ""
         for name in ("obj-moving", "obj-goal"):
-            self.query_one(f"#{name}", Checkbox).value = False
+            self.query_one(f"#{name}", StateCheckbox).value = False
         self.query_one("#obj-label", Input).focus()
         self.report(f"added {side} {ref.node}")
 

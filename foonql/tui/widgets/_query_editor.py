@@ -12,7 +12,7 @@ from textual.widgets.text_area import Selection
 
 from foonql import is_keyword, tokenize
 
-__all__ = ["QueryEditor", "highlight_spans"]
+__all__ = ["EXAMPLE_QUERY", "QueryEditor", "highlight_spans"]
 
 _STYLES = {"comment": "comment", "raw": "string", "string": "string", "number": "number"}
 
@@ -44,15 +44,26 @@ def highlight_spans(text: str) -> list[tuple[int, int, int, str]]:
     return spans
 
 
+EXAMPLE_QUERY = """-- FoonQL: statements end with ;  (ctrl+r or F5 runs them all)
+MAKE "chopped tomato" GIVEN kitchen ;
+"""
+"""What ``f2`` puts in the editor: an example to start from."""
+
+
 class QueryEditor(TextArea):
     """A multi-line FoonQL editor; ``ctrl+r`` or ``f5`` posts :class:`QueryEditor.Submitted`.
 
+    It starts empty, so what is typed is all that runs; ``f2`` inserts
+    :data:`EXAMPLE_QUERY` at the cursor and ``ctrl+a`` selects the whole text
+    (``home`` goes to the start of the line).
     Every submitted text goes into :attr:`past`, which ``ctrl+up`` and
     ``ctrl+down`` walk through (the text being written is kept at its end).
     """
 
     BINDINGS = [
         Binding("ctrl+r,f5", "submit", "Run"),
+        Binding("f2", "example", "Example"),
+        Binding("ctrl+a", "select_all", "Select all", show=False),
         Binding("ctrl+up", "history(-1)", "Older"),
         Binding("ctrl+down", "history(1)", "Newer"),
     ]
@@ -85,6 +96,10 @@ class QueryEditor(TextArea):
             line = lines[row]
             to_bytes = len(line[:start].encode()), len(line[:end].encode())
             highlights[row].append((*to_bytes, name))
+
+    def action_example(self) -> None:
+        """Insert :data:`EXAMPLE_QUERY` at the cursor."""
+        self.insert(EXAMPLE_QUERY)
 
     def action_submit(self) -> None:
         text = self.text

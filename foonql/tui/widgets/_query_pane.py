@@ -15,15 +15,10 @@ from foonql import MakeResult, StatementResult
 from foonql.tui.widgets._query_editor import QueryEditor
 from foonql.tui.widgets._results import ResultsView
 
-__all__ = ["QueryPane", "EXAMPLE_QUERY", "LOADING_AFTER"]
+__all__ = ["QueryPane", "LOADING_AFTER"]
 
 LOADING_AFTER = 0.15
 """Seconds a run may take before the results give way to a loading indicator (no flicker before)."""
-
-EXAMPLE_QUERY = """-- FoonQL: statements end with ;  (ctrl+r or F5 runs them all)
-MAKE "chopped tomato" GIVEN kitchen ;
-"""
-
 
 class QueryPane(Vertical):
     """The editor above its results; the app runs what :class:`QueryEditor.Submitted` carries."""
@@ -34,7 +29,7 @@ class QueryPane(Vertical):
         self._loading: Timer | None = None
 
     def compose(self) -> ComposeResult:
-        yield QueryEditor(EXAMPLE_QUERY, id="query-editor")
+        yield QueryEditor(id="query-editor")
         yield Static("", id="query-error")
         yield ResultsView(id="query-results")
 
