@@ -106,6 +106,16 @@ def run_test(args: argparse.Namespace) -> int:
     import foonql
 
     shared = None if args.kb is None else foonql.open_kb(args.kb)
+    try:
+        passed, failed = _run_files(files, shared, args)
+    finally:
+        if shared is not None:
+            shared.close()  # a persistent store is unlocked for what comes next
+    print(f"{passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+def _run_files(files: list[Path], shared: KnowledgeBase | None, args: argparse.Namespace) -> tuple[int, int]:
     passed = failed = 0
     for path in files:
         output_dir = None if args.output is None else Path(args.output) / path.stem
@@ -118,5 +128,4 @@ def run_test(args: argparse.Namespace) -> int:
             print("  error: " + outcome.error.replace("\n", "\n  "))
         passed += outcome.passed
         failed += outcome.failed
-    print(f"{passed} passed, {failed} failed")
-    return 1 if failed else 0
+    return passed, failed

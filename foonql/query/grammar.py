@@ -126,6 +126,11 @@ def _single(tokens: pp.ParseResults) -> ast.Node:
     return tokens[0]
 
 
+def _inner(tokens: pp.ParseResults) -> ast.Node:
+    """What parentheses hold: ``( x )`` is ``x``, its span that of ``x``."""
+    return tokens["inner"]
+
+
 def _either(names: list[str]) -> str:
     """``a``, ``a or b``, ``a, b or c``."""
     return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
@@ -422,12 +427,11 @@ kitchen_expr = pp.Forward().set_name(_A_KITCHEN).set_parse_action(_single)
 kitchen_term = (
     name.copy().set_parse_action(_reference(ast.KitchenRef, "a kitchen", (ast.DEFAULT_KITCHEN,)))
     | kitchen_set
-    | _Node(LPAR - kitchen_expr("inner") - _punctuation(")", "`+`, `-` or `)`"),
-            lambda t, span: t["inner"])
+    | (LPAR - kitchen_expr("inner") - _punctuation(")", "`+`, `-` or `)`")).set_parse_action(_inner)
 ).set_name(_A_KITCHEN).set_parse_action(_single)
 
 
-def _fold_kitchens(tokens: pp.ParseResults, _span: Span) -> ast.KitchenExpr:
+def _fold_kitchens(tokens: pp.ParseResults) -> ast.KitchenExpr:
     result, *rest = tokens["operands"]
     for operator, right in zip(tokens.get("operators", ()), rest):
         result = ast.KitchenCombination(operator, result, right, span=_joined(result, right))
@@ -436,11 +440,11 @@ def _fold_kitchens(tokens: pp.ParseResults, _span: Span) -> ast.KitchenExpr:
 
 # kitchen_expr ::= kitchen_term ( ( "+" | "-" ) kitchen_term )*
 _kitchen_operator = pp.one_of("+ -").set_name("`+` or `-`")
-kitchen_expr <<= _Node(
+# (no span of its own: a combination spans its operands, a single term is itself)
+kitchen_expr <<= (
     kitchen_term("operands*")
-    + pp.ZeroOrMore(_kitchen_operator("operators*") - kitchen_term("operands*")),
-    _fold_kitchens,
-).set_name(_A_KITCHEN)
+    + pp.ZeroOrMore(_kitchen_operator("operators*") - kitchen_term("operands*"))
+).set_parse_action(_fold_kitchens).set_name(_A_KITCHEN)
 
 kitchen_name = name.copy().set_parse_action(_new_name("a kitchen")).set_name("a kitchen name")
 
@@ -517,7 +521,7 @@ def _grouped(node_class: type[ast.And] | type[ast.Or], operands: list) -> ast.Co
     return node_class(tuple(operands), span=_joined(operands[0], operands[-1]))
 
 
-def _fold_condition(tokens: pp.ParseResults, _span: Span) -> ast.Condition:
+def _fold_condition(tokens: pp.ParseResults) -> ast.Condition:
     """Operands joined by ``and`` and ``or``, AND binding tighter: ``a or b and c``."""
     first, *rest = tokens["operands"]
     conjunctions = [[first]]
@@ -540,17 +544,15 @@ def _condition(test: pp.ParserElement, description: str) -> pp.ParserElement:
     negation <<= (
         test
         | _Node(NOT - negation("operand"), lambda t, span: ast.Not(t["operand"], span=span))
-        | _Node(LPAR - condition("inner") - _punctuation(")", "`AND`, `OR` or `)`"),
-                lambda t, span: t["inner"])
+        | (LPAR - condition("inner") - _punctuation(")", "`AND`, `OR` or `)`")).set_parse_action(_inner)
     ).set_name(description)
     # condition<T>   ::= conjunction<T> ( "OR" conjunction<T> )*
     # conjunction<T> ::= negation<T> ( "AND" negation<T> )*
     # (read as one flat list of negations and operators, then folded by precedence:
     # a rule per level cost a dozen parse calls per test)
-    condition <<= _Node(
-        negation("operands*") + pp.ZeroOrMore(_LOGIC("operators*") - negation("operands*")),
-        _fold_condition,
-    ).set_name(description)
+    condition <<= (
+        negation("operands*") + pp.ZeroOrMore(_LOGIC("operators*") - negation("operands*"))
+    ).set_parse_action(_fold_condition).set_name(description)
     return condition
 
 
