@@ -67,15 +67,17 @@ def _dataset_named(spec: str | os.PathLike) -> str | None:
     return text if text in DATASET_NAMES and not Path(text).exists() else None
 
 
-def open_kb(spec: str | os.PathLike | None = None) -> KnowledgeBase:
+def open_kb(spec: str | os.PathLike | None = None, *, create: bool = True, wait: float = 0.0,
+            timeout: float | None = None) -> KnowledgeBase:
     """Open a knowledge base: in memory (None), a folder, ``http(s)://...``, or a dataset's name.
 
     A packaged dataset's name (``"foon-111"``) opens it read-only in memory
     (:func:`open_dataset`), unless a file or folder of that name exists here:
-    write ``./foon-111`` for a folder of that name.
+    write ``./foon-111`` for a folder of that name. ``create``, ``wait`` and
+    ``timeout`` are those of :func:`foonql.rdf.open_kb`.
     """
     name = None if spec is None else _dataset_named(spec)
-    return open_dataset(name) if name else open_store(spec)
+    return open_dataset(name) if name else open_store(spec, create=create, wait=wait, timeout=timeout)
 
 
 def open_dataset(name: str) -> KnowledgeBase:

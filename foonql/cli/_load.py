@@ -19,26 +19,36 @@ if TYPE_CHECKING:
 __all__ = ["register", "add_kb_option", "open_kb_from_args"]
 
 
-def add_kb_option(parser: argparse.ArgumentParser) -> None:
-    """Add ``--kb`` to a subcommand's parser."""
+def add_kb_option(parser: argparse.ArgumentParser, default: str | None = None, creates: bool = False) -> None:
+    """Add ``--kb`` (and ``--create``, ``--wait``) to a subcommand's parser.
+
+    ``creates``: the command makes a missing store itself (``load``), so it has no ``--create``.
+    """
     parser.add_argument(
-        "--kb", metavar="DIR|URL", default=None,
-        help="knowledge base: a folder (persistent Oxigraph store) or http://host:port (SPARQL endpoint); "
-             "default: in memory, holding the embedded recipes/",
+        "--kb", metavar="DIR|URL|NAME", default=default,
+        help="knowledge base: a folder (persistent Oxigraph store), http://host:port (SPARQL endpoint) or a "
+             "packaged dataset (foon-111); default: "
+             + ("a throw-away one in memory" if default == "memory" else "in memory, holding the embedded recipes/"),
     )
+    if not creates:
+        parser.add_argument("--create", action="store_true", help="make a new store in a missing --kb folder")
+    parser.add_argument("--wait", type=float, default=0.0, metavar="SECONDS",
+                        help="wait this long for a --kb folder that another process is using (default: refuse)")
 
 
 def open_kb_from_args(args: argparse.Namespace) -> KnowledgeBase:
     """The knowledge base ``--kb`` names, or the embedded recipes in memory."""
     from foonql import kb as knowledge
 
-    return knowledge.default_kb() if args.kb is None else knowledge.open_kb(args.kb)
+    if args.kb is None:
+        return knowledge.default_kb()
+    return knowledge.open_kb(args.kb, create=getattr(args, "create", True), wait=args.wait)
 
 
 def _run_load(args: argparse.Namespace) -> int:
     from foonql import kb as knowledge
 
-    with knowledge.open_kb(args.kb) as kb:
+    with open_kb_from_args(args) as kb:
         report = knowledge.load(kb, args.paths)
         print(f"{counted(report.units_read, 'unit')} read from {counted(report.sources, 'source')}: "
               f"{report.units_added} new, {report.units_known} already known; "
@@ -118,8 +128,7 @@ def _run_datasets(args: argparse.Namespace) -> int:
 def register(subparsers: argparse._SubParsersAction) -> None:
     load = subparsers.add_parser("load", help="merge FOON files or folders into a knowledge base")
     load.add_argument("paths", nargs="+", metavar="PATH", help="FOON .txt/.json files, folders, or .ttl/.nt/.jsonld")
-    load.add_argument("--kb", metavar="DIR|URL", default="memory",
-                      help="the knowledge base to merge into (default: a throw-away one in memory)")
+    add_kb_option(load, default="memory", creates=True)
     load.set_defaults(func=_run_load)
 
     stats = subparsers.add_parser("stats", help="count units, nodes, motions and sources")

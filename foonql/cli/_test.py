@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from foonql.cli._load import add_kb_option
+from foonql.cli._load import add_kb_option, open_kb_from_args
 from foonql.cli._run import read_script
 from foonql.errors import FoonqlError, FoonValueError
 
@@ -84,9 +84,7 @@ def run_test(args: argparse.Namespace) -> int:
     files = list(script_files(args.paths))
     if not files:
         raise FoonValueError(f"no .fql files in {', '.join(args.paths)}")
-    from foonql import kb as knowledge
-
-    shared = None if args.kb is None else knowledge.open_kb(args.kb)
+    shared = None if args.kb is None else open_kb_from_args(args)
     passed = failed = 0
     for path in files:
         outcome = check_file(path, shared)

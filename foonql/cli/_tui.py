@@ -28,5 +28,5 @@ def run_tui(args: argparse.Namespace) -> int:
     """Run the app until the user quits."""
     from foonql.tui import FoonqlApp  # Textual and the widgets load only for this command
 
-    FoonqlApp(args.kb, writable=args.writable).run()
+    FoonqlApp(args.kb, writable=args.writable, create=args.create, wait=args.wait).run()
     return 0

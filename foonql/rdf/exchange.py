@@ -30,14 +30,14 @@ def export_rdf(kb: KnowledgeBase, path: str | Path, fmt: str = "turtle") -> None
     """Write every triple of ``kb`` to ``path`` in ``fmt`` (turtle, ntriples or jsonld)."""
     if fmt not in RDF_FORMATS:
         raise ValueError(f"Expected an RDF format among {', '.join(RDF_FORMATS)}, got {fmt!r}.")
-    kb.graph.serialize(destination=str(path), format=RDF_FORMATS[fmt])
+    kb.rdf_graph().serialize(destination=str(path), format=RDF_FORMATS[fmt])
 
 
 def rdf_text(kb: KnowledgeBase, fmt: str = "turtle") -> str:
     """Every triple of ``kb`` as text in ``fmt`` (turtle, ntriples or jsonld)."""
     if fmt not in RDF_FORMATS:
         raise ValueError(f"Expected an RDF format among {', '.join(RDF_FORMATS)}, got {fmt!r}.")
-    return kb.graph.serialize(format=RDF_FORMATS[fmt])
+    return kb.rdf_graph().serialize(format=RDF_FORMATS[fmt])
 
 
 def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dict[str, SourceInfo]]:

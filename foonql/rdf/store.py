@@ -3,7 +3,8 @@
 - ``memory`` (the default): an Oxigraph store in memory, through oxrdflib;
 - a folder: a persistent Oxigraph store on disk;
 - ``http://host:port``: a remote SPARQL 1.1 endpoint (``/query`` and ``/update``,
-  as ``oxigraph serve`` offers them).
+  as ``oxigraph serve`` offers them), spoken to by :mod:`foonql.rdf.remote` with
+  time-outs; the data lives in its default graph.
 
 All reads are SPARQL queries from ``queries/*.rq`` with user values bound as
 terms; all writes are SPARQL updates. The network read back from the store is
@@ -12,6 +13,10 @@ cached and dropped whenever the store changes.
 
 from __future__ import annotations
 
+import io
+import os
+import re
+import time
 from collections.abc import Mapping
 from functools import cache
 from importlib.resources import files
@@ -20,11 +25,12 @@ from pathlib import Path
 import pyoxigraph as ox
 import rdflib
 from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
-from rdflib.plugins.stores.sparqlstore import SPARQLUpdateStore
+from rdflib.query import Result
 
 from foonql.errors import StoreError
 from foonql.model import FoonNetwork
 from foonql.rdf.namespace import PREFIXES
+from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
 __all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
 
@@ -71,15 +77,29 @@ def _prefix_block() -> str:
     return "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
 
 
+def _json_value(term: dict | None) -> str | int | float | bool | None:
+    """A term of SPARQL JSON results as a plain Python value, as :func:`_plain` gives it."""
+    if term is None:
+        return None
+    datatype = term.get("datatype")
+    if datatype in _NUMBERS:
+        return _NUMBERS[datatype](term["value"])
+    if datatype == f"{_XSD}boolean":
+        return term["value"] in ("true", "1")
+    return term["value"]
+
+
 class KnowledgeBase:
-    """A FOON knowledge base over an rdflib graph.
+    """A FOON knowledge base: an Oxigraph store (``graph``), or a remote ``endpoint``.
 
     Use :func:`open_kb` to make one. ``location`` says where it lives;
     ``read_only`` is True for one that refuses every update (a packaged dataset).
     """
 
-    def __init__(self, graph: rdflib.Graph, location: str, kind: str, *, read_only: bool = False):
+    def __init__(self, graph: rdflib.Graph | None, location: str, kind: str, *, read_only: bool = False,
+                 endpoint: SparqlEndpoint | None = None):
         self.graph = graph
+        self.endpoint = endpoint
         self.location = location
         self.kind = kind
         self.read_only = read_only
@@ -87,17 +107,33 @@ class KnowledgeBase:
         self._network: FoonNetwork | None = None
         self._network_generation = -1
         for prefix, iri in PREFIXES.items():
-            graph.bind(prefix, iri)
+            if graph is not None:
+                graph.bind(prefix, iri)
 
     # ------------------------------------------------------------ SPARQL
 
-    def query(self, sparql: str, bindings: Mapping[str, rdflib.term.Node] | None = None):
-        """Run a SPARQL query; user values go in ``bindings``, never into the text."""
-        text = _bind(sparql if self.kind != "remote" else _prefix_block() + sparql, bindings)
+    def query(self, sparql: str, bindings: Mapping[str, rdflib.term.Node] | None = None) -> Result:
+        """Run a SPARQL query (an rdflib result); user values go in ``bindings``, never into the text."""
+        if self.kind == "remote":
+            return self._remote_query(_bind(_prefix_block() + sparql, bindings))
         try:
-            return self.graph.query(text, initNs=PREFIXES)
+            return self.graph.query(_bind(sparql, bindings), initNs=PREFIXES)
         except Exception as error:  # the stores raise their own exception types
             raise StoreError(f"query failed on {self.location}: {error}") from error
+
+    def _remote_query(self, text: str) -> Result:
+        media, body = self.endpoint.query(text)
+        try:
+            if media == SPARQL_JSON:
+                return Result.parse(io.BytesIO(body), format="json")
+            if media == N_TRIPLES:
+                result = Result("CONSTRUCT")
+                result.graph = rdflib.Graph().parse(data=body.decode("utf-8"), format="nt")
+                return result
+        except Exception as error:  # rdflib's parsers raise their own types
+            raise StoreError(f"{self.location} sent an answer that cannot be read: {error}") from error
+        raise StoreError(f"{self.location} is not a SPARQL endpoint: it answered a query with "
+                         f"{media or 'no media type'}")
 
     def select(self, sparql: str, bindings: Mapping[str, rdflib.term.Node] | None = None) -> list[tuple]:
         """Run a SELECT and return its rows as tuples of plain Python values.
@@ -107,8 +143,10 @@ class KnowledgeBase:
         skips rdflib's term objects, which cost ten times the query itself.
         """
         if self.kind == "remote":
-            return [tuple(None if term is None else term.toPython() for term in row)
-                    for row in self.query(sparql, bindings)]
+            results = self.endpoint.select(_bind(_prefix_block() + sparql, bindings))
+            names = results.get("head", {}).get("vars", [])
+            return [tuple(_json_value(row.get(name)) for name in names)
+                    for row in results.get("results", {}).get("bindings", [])]
         prefixes = {prefix: str(iri) for prefix, iri in PREFIXES.items()}
         try:
             solutions = self.graph.store._inner.query(_bind(sparql, bindings), prefixes=prefixes)
@@ -126,13 +164,13 @@ class KnowledgeBase:
             raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
                              f"(foonql load {self.location} --kb DIR)")
         text = _prefix_block() + sparql
-        try:
-            if self.kind == "remote":
-                self.graph.update(text)
-            else:
+        if self.kind == "remote":
+            self.endpoint.update(text)
+        else:
+            try:
                 self.graph.update(text, initNs=PREFIXES)
-        except Exception as error:
-            raise StoreError(f"update failed on {self.location}: {error}") from error
+            except Exception as error:
+                raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
     def load_ntriples(self, data: bytes) -> None:
@@ -179,12 +217,23 @@ class KnowledgeBase:
     def triple_count(self) -> int:
         return self.select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }")[0][0]
 
+    def rdf_graph(self) -> rdflib.Graph:
+        """Every triple as an rdflib graph (for RDF formats): the store's own, or a remote one's copy."""
+        if self.kind != "remote":
+            return self.graph
+        result = self.query("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o }")
+        graph = result.graph if result.graph is not None else rdflib.Graph()
+        for prefix, iri in PREFIXES.items():
+            graph.bind(prefix, iri)
+        return graph
+
     def clear(self) -> None:
         """Remove every triple."""
         self.update("DELETE WHERE { ?s ?p ?o }")
 
     def close(self) -> None:
-        self.graph.close()
+        if self.graph is not None:
+            self.graph.close()
 
     def __enter__(self) -> KnowledgeBase:
         return self
@@ -202,7 +251,51 @@ def oxigraph_graph() -> rdflib.Graph:
     return rdflib.Graph(store="Oxigraph", identifier=DATASET_DEFAULT_GRAPH_ID)
 
 
-def open_kb(spec: str | Path | None = None) -> KnowledgeBase:
+_SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*)://")
+
+
+def _lock_holder(folder: Path) -> int | None:
+    """The process holding the store's RocksDB ``LOCK`` file, from ``/proc/locks`` (Linux), or None."""
+    try:
+        lock = os.stat(folder / "LOCK")
+        table = Path("/proc/locks").read_text(encoding="ascii")
+    except OSError:
+        return None
+    for line in table.splitlines():
+        fields = line.split()
+        if len(fields) >= 6 and fields[5].endswith(f":{lock.st_ino}"):
+            return int(fields[4]) if fields[4].isdigit() else None
+    return None
+
+
+def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
+    """The Oxigraph store in ``path``, waiting up to ``wait`` seconds while another process holds it."""
+    if path.exists() and not path.is_dir():
+        raise StoreError(f"{path} is a file, not a knowledge base folder")
+    if path.is_dir() and any(path.iterdir()) and not (path / "CURRENT").is_file():
+        raise StoreError(f"{path} is a folder but not a knowledge base (no Oxigraph store in it)")
+    if not (path / "CURRENT").is_file() and not create:
+        raise StoreError(f"there is no knowledge base at {path} (--create makes a new one)")
+    path.mkdir(parents=True, exist_ok=True)
+    deadline = time.monotonic() + wait
+    while True:
+        graph = oxigraph_graph()
+        try:
+            graph.open(str(path))
+            return KnowledgeBase(graph, str(path), "oxigraph")
+        except OSError as error:
+            if "lock" not in str(error).lower():
+                raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
+            if time.monotonic() >= deadline:
+                holder = _lock_holder(path)
+                by = f" by process {holder}" if holder else " by another process"
+                raise StoreError(f"the knowledge base {path} is in use{by}; wait for it to finish "
+                                 f"(--wait SECONDS waits)") from None
+            time.sleep(0.2)
+
+
+def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float = 0.0,
+            timeout: float | None = None) -> KnowledgeBase:
     """Open a knowledge base.
 
     Parameters
@@ -210,24 +303,24 @@ def open_kb(spec: str | Path | None = None) -> KnowledgeBase:
     spec : str or Path, optional
         None or ``"memory"`` for an in-memory Oxigraph store, ``http(s)://host:port[/path]`` for a remote
         SPARQL 1.1 endpoint (queries to ``<url>/query``, updates to
-        ``<url>/update``), anything else a folder for a persistent Oxigraph
-        store (created when missing).
+        ``<url>/update``, data in its default graph), anything else a folder
+        for a persistent Oxigraph store.
+    create : bool
+        Make a new store in a folder that is missing or empty (else refuse it).
+        A folder holding anything else than an Oxigraph store is always refused.
+    wait : float
+        Seconds to wait for a folder's store that another process holds.
+    timeout : float, optional
+        Seconds to wait for a remote endpoint (default: ``$FOONQL_TIMEOUT`` or 30).
     """
     text = "memory" if spec is None else str(spec)
     if text == "memory":
         return KnowledgeBase(oxigraph_graph(), "memory", "oxigraph")
-    if text.startswith(("http://", "https://")):
-        base = text.rstrip("/")
-        store = SPARQLUpdateStore(query_endpoint=f"{base}/query", update_endpoint=f"{base}/update",
-                                  method="POST", returnFormat="json", autocommit=True)
-        return KnowledgeBase(rdflib.Graph(store=store, identifier=DATASET_DEFAULT_GRAPH_ID), base, "remote")
-    path = Path(text)
-    if path.exists() and not path.is_dir():
-        raise StoreError(f"{path} is a file, not a knowledge base folder")
-    path.mkdir(parents=True, exist_ok=True)
-    graph = oxigraph_graph()
-    try:
-        graph.open(str(path))
-    except Exception as error:
-        raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
-    return KnowledgeBase(graph, str(path), "oxigraph")
+    scheme = _SCHEME.match(text)
+    if scheme and scheme[1].lower() in ("http", "https"):
+        endpoint = SparqlEndpoint(text, timeout)
+        return KnowledgeBase(None, endpoint.base, "remote", endpoint=endpoint)
+    if scheme:
+        raise StoreError(f"{text}: a knowledge base is a folder or an http(s):// SPARQL endpoint, "
+                         f"not a {scheme[1]}:// address")
+    return _open_folder(Path(text), create, wait)

@@ -29,7 +29,7 @@ class ShapeResult:
 def validate_kb(kb: KnowledgeBase, shapes: str | Path = SHAPES) -> list[ShapeResult]:
     """Every SHACL result of the knowledge base, violations first; empty when it conforms fully."""
     data = rdflib.Graph()
-    for triple in kb.graph.triples((None, None, None)):
+    for triple in kb.rdf_graph().triples((None, None, None)):
         data.add(triple)
     shapes_graph = rdflib.Graph().parse(str(shapes), format="turtle")
     _, report, _ = shacl_validate(data, shacl_graph=shapes_graph, inference="none", advanced=False)

@@ -73,6 +73,8 @@ class FoonqlApp(App[None]):
         Let SPARQL updates through, as ``foonql run --writable`` does.
     base_dir : path
         Where relative paths of LOAD, EXPORT and the annotation file start.
+    create, wait : bool, float
+        Passed to :func:`foonql.kb.open_kb` for a folder: make a missing store, wait for a busy one.
     """
 
     CSS_PATH = "app.tcss"
@@ -85,9 +87,10 @@ class FoonqlApp(App[None]):
     ]
 
     def __init__(self, kb: KnowledgeBase | str | os.PathLike | None = None, *, writable: bool = False,
-                 base_dir: str | os.PathLike = ".") -> None:
+                 base_dir: str | os.PathLike = ".", create: bool = True, wait: float = 0.0) -> None:
         super().__init__()
         self.kb_spec = kb
+        self._open_options = {"create": create, "wait": wait}
         self.writable = writable
         self.base_dir = Path(base_dir)
         self.kb: KnowledgeBase | None = None
@@ -131,7 +134,7 @@ class FoonqlApp(App[None]):
         """Open the knowledge base and a session on it: ``(kb, session, None)``, or the error."""
         spec = self.kb_spec
         try:
-            kb = spec if isinstance(spec, KnowledgeBase) else default_kb() if spec is None else open_kb(spec)
+            kb = spec if isinstance(spec, KnowledgeBase) else default_kb() if spec is None else open_kb(spec, **self._open_options)
             session = Session(kb, writable=self.writable, base_dir=self.base_dir,
                               sim_progress=lambda *step: None)  # no progress lines on the TUI's terminal
         except FoonqlError as error:

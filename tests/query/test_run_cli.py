@@ -116,7 +116,9 @@ def test_run_with_a_persistent_kb(tmp_path, capsys):
     store = tmp_path / "kb"
     water = quote_string(str(RECIPES / "glass_of_water.txt"))
     path = script(tmp_path, f'LOAD {water} ; MAKE "water" GIVEN kitchen ;')
-    assert main(["run", path, "--kb", str(store), "--format", "json"]) == 0
+    assert main(["run", path, "--kb", str(store), "--format", "json"]) == 1
+    assert "no knowledge base at" in capsys.readouterr().err
+    assert main(["run", path, "--kb", str(store), "--create", "--format", "json"]) == 0
     load, make = (json.loads(line) for line in capsys.readouterr().out.splitlines())
     assert load["units"] == 2 and make["found"] and make["steps"] == 2
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import socket
@@ -13,8 +14,9 @@ import urllib.request
 import pytest
 from rdflib import Literal
 
-from foonql.kb import load, stats
+from foonql.kb import export, load, stats
 from foonql.rdf import open_kb
+from foonql.rdf.validate import validate_kb
 from tests.rdf.conftest import snapshot
 
 pytestmark = pytest.mark.server
@@ -83,3 +85,30 @@ def test_a_second_client_sees_the_same_knowledge_base(endpoint, recipes_dir):
     load(writer, [recipes_dir], show_progress=False)
     reader = open_kb(endpoint)
     assert set(reader.network().units) == set(writer.network().units)
+
+
+def _raw_select(endpoint: str, query: str) -> list[dict]:
+    request = urllib.request.Request(f"{endpoint}/query", data=query.encode(), method="POST",
+                                     headers={"Content-Type": "application/sparql-query",
+                                              "Accept": "application/sparql-results+json"})
+    with urllib.request.urlopen(request, timeout=10) as answer:
+        return json.loads(answer.read())["results"]["bindings"]
+
+
+def test_the_data_is_in_the_endpoints_default_graph(endpoint, recipes_dir):
+    """Other clients of the endpoint see the units in its default graph; no named graph is made."""
+    kb = open_kb(endpoint)
+    kb.clear()
+    load(kb, [recipes_dir], show_progress=False)
+    units = _raw_select(endpoint, "SELECT (COUNT(?u) AS ?n) WHERE { ?u a <https://w3id.org/foonql/ontology#FunctionalUnit> }")
+    assert int(units[0]["n"]["value"]) == kb.unit_count() > 0
+    assert _raw_select(endpoint, "SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } }") == []
+
+
+def test_a_remote_knowledge_base_exports_and_validates(endpoint, recipes_dir, tmp_path):
+    kb = open_kb(endpoint)
+    kb.clear()
+    load(kb, [recipes_dir], show_progress=False)
+    export(kb, "ntriples", tmp_path / "kb.nt")
+    assert len((tmp_path / "kb.nt").read_text(encoding="utf-8").splitlines()) == kb.triple_count()
+    assert [result for result in validate_kb(kb) if result.severity == "Violation"] == []
