@@ -61,18 +61,63 @@ class MergeReport:
     sources: int
 
 
+_KINDS = ("object", "state", "motion")
+
+
 def _labels(network: FoonNetwork) -> dict[str, dict[str, int | None]]:
-    """Every object, state and motion label of the batch with its first index number."""
-    labels: dict[str, dict[str, int | None]] = {"object": {}, "state": {}, "motion": {}}
+    """Every object, state and motion label of the batch with its first index number.
+
+    A label seen only as an ingredient or related object (which carry no
+    number) takes the number of its own object line wherever that comes.
+    """
+    labels: dict[str, dict[str, int | None]] = {kind: {} for kind in _KINDS}
+    items: list[str] = []
+
+    def note(kind: str, label: str, number: int | None) -> None:
+        if labels[kind].get(label) is None:
+            labels[kind][label] = number
+
     for unit in network:
-        labels["motion"].setdefault(unit.motion.motion_type, unit.motion.motion_id)
+        note("motion", unit.motion.motion_type, unit.motion.motion_id)
         for node in (*unit.input_nodes, *unit.output_nodes):
-            labels["object"].setdefault(node.label, node.object_id)
+            note("object", node.label, node.object_id)
             for state in node.states:
-                labels["state"].setdefault(state.label, state.state_id)
-                for item in (*state.ingredients, *([state.related] if state.related else [])):
-                    labels["object"].setdefault(item, None)
+                note("state", state.label, state.state_id)
+                items += state.ingredients
+                if state.related:
+                    items.append(state.related)
+    for item in items:
+        labels["object"].setdefault(item, None)
     return labels
+
+
+def _numbered(labels: dict[str, int | None], new: list[str], used: set[int]) -> dict[str, int]:
+    """Index numbers for the ``new`` labels: their own where no other label has it, else fresh ones.
+
+    ``used`` holds the numbers of the labels already stored; fresh numbers
+    count up from the largest number in use, so they clash with none.
+    """
+    taken = set(used)
+    numbers: dict[str, int] = {}
+    for label in new:
+        number = labels[label]
+        if number is not None and number not in taken:
+            numbers[label] = number
+            taken.add(number)
+    fresh = max(taken, default=0) + 1
+    for label in new:
+        if label not in numbers:
+            numbers[label] = fresh
+            fresh += 1
+    return numbers
+
+
+def _used_numbers(kb: KnowledgeBase) -> dict[str, set[int]]:
+    """The index numbers the store's object, state and motion types already hold."""
+    used: dict[str, set[int]] = {kind: set() for kind in _KINDS}
+    for cls, number in kb.named_select("label_ids"):
+        used[cls.rsplit("#", 1)[-1].removesuffix("Type").lower()].add(int(number))
+    return used
 
 
 def _existing(kb: KnowledgeBase, iris: Iterable[str]) -> set[str]:
@@ -111,6 +156,7 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
     }
     try:
         known = _existing(kb, [*units, *nodes, *type_iris.values()])
+        used = _used_numbers(kb)
         sequence = kb.unit_count()
         triples_before = kb.triple_count()
     except StoreError as error:
@@ -119,9 +165,10 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
     lines: list[str] = []
     for name, info in sources.items():
         lines += source_lines(name, info.videos, info.units_read)
-    for (kind, label), iri in type_iris.items():
-        if iri not in known:
-            lines += type_lines(kind, label, labels[kind][label])
+    for kind in _KINDS:
+        new = [label for label in labels[kind] if type_iris[(kind, label)] not in known]
+        for label, number in _numbered(labels[kind], new, used[kind]).items():
+            lines += type_lines(kind, label, number)
     new_nodes = [node for iri, node in nodes.items() if iri not in known]
     for node in new_nodes:
         lines += node_lines(node)

@@ -1,0 +1,38 @@
+"""The reference loader (foon_api's FOON_graph_analyser at 6e1b1b2) reads what foonql writes.
+
+Slow, and skipped unless ``FOONQL_REFERENCE_API`` names a checkout of the
+reference tools (see ``reference_api.py``).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from foonql.formats import write_foon
+from foonql.kb import load
+from foonql.rdf import open_kb
+from tests.formats.reference_api import reference_api, run_reference_loader
+
+pytestmark = pytest.mark.slow
+
+# The reference's own merge of FOON-111 holds 2,211 / 2,112 / 1,924 units at levels 3 / 2 / 1.
+# foonql holds 2,212 at level 3: the extra one is the output-less unit of
+# 0018-barbecue-style_country_ribs.txt:83, which the reference loader cannot hold (it skips a
+# unit without outputs and glues its lines to the next unit), in its files as in foonql's export.
+REFERENCE_UNITS = [2211, 2112, 1924]
+
+
+@pytest.fixture(scope="module")
+def foon111_network(foon111_dir):
+    kb = open_kb()
+    load(kb, [foon111_dir], show_progress=False)
+    return kb.network()
+
+
+def test_the_reference_loader_reads_the_foon_text_export_of_merged_foon111(foon111_network, tmp_path):
+    api = reference_api()
+    path = tmp_path / "universal.txt"
+    write_foon(foon111_network, path)
+    counts = run_reference_loader(api, [path])
+    assert counts["error"] is None
+    assert counts["units"] == REFERENCE_UNITS
