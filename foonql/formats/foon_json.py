@@ -36,7 +36,7 @@ _DOCUMENT_KEYS = ("format", "version", "name", "videos", "comments", "units")
 _UNIT_KEYS = ("line", "sources", "inputs", "motion", "outputs")
 _OBJECT_KEYS = ("id", "label", "moving", "goal", "goal_field", "states")
 _STATE_KEYS = ("id", "label", "ingredients", "related")
-_MOTION_KEYS = ("id", "type", "composite", "start", "end", "executor", "success_rate")
+_MOTION_KEYS = ("id", "type", "composite", "start", "end", "intervals", "executor", "success_rate")
 
 
 class _Reader:
@@ -128,7 +128,7 @@ class _Reader:
         if not outputs:
             self.warnings.append(f"{self.source}:{path}: {NO_OUTPUTS}")
         self.warnings.extend(f"{self.source}:{path}.motion: {warning}"
-                             for warning in unusual_times(motion.start, motion.end))
+                             for warning in unusual_times(motion.start, motion.end, motion.intervals))
         return FunctionalUnit(tuple(inputs), motion, tuple(outputs), sources, line)
 
     def object_ref(self, value: Any, path: str) -> ObjectRef:
@@ -160,7 +160,15 @@ class _Reader:
             executor,
             None if rate is None else float(rate),
             self.typed(motion, "id", path, int, "an integer"),
+            self.intervals(motion, path),
         )
+
+    def intervals(self, motion: dict, path: str) -> tuple[tuple[str | None, str | None], ...]:
+        values = self.typed(motion, "intervals", path, list, "a list of [start, end] pairs", ())
+        for index, pair in enumerate(values):
+            if not (isinstance(pair, list) and len(pair) == 2 and all(t is None or isinstance(t, str) for t in pair)):
+                raise self.fail(f"{path}.intervals[{index}]", "a [start, end] pair of strings or null", pair)
+        return tuple(tuple(pair) for pair in values)
 
 
 def _tuple(kind: type | tuple[type, ...]) -> tuple[type, ...]:
@@ -246,6 +254,7 @@ def _unit_dict(unit: FunctionalUnit, name: str | None) -> dict[str, Any]:
         "inputs": [_object_dict(ref) for ref in unit.inputs],
         "motion": _compact((("id", motion.motion_id), ("type", motion.motion_type),
                             ("composite", motion.composite), ("start", motion.start), ("end", motion.end),
+                            ("intervals", [list(pair) for pair in motion.intervals]),
                             ("executor", motion.executor), ("success_rate", motion.success_rate))),
         "outputs": [_object_dict(ref) for ref in unit.outputs],
     }

@@ -21,7 +21,16 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from foonql.errors import FoonFormatError, Span
-from foonql.formats._common import EXECUTORS, NO_MOTION, NO_OUTPUTS, FoonLike, read_text, units_of, unusual_times
+from foonql.formats._common import (
+    EXECUTORS,
+    NO_MOTION,
+    NO_OUTPUTS,
+    FoonLike,
+    parse_time_group,
+    read_text,
+    units_of,
+    unusual_times,
+)
 from foonql.model import FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State, Subgraph
 
 __all__ = ["parse_foon", "read_foon", "generate_foon", "write_foon", "validate_foon"]
@@ -38,7 +47,8 @@ def _as_text(lines: str | Iterable[str]) -> str:
 class _UnitBuilder:
     """The functional unit being read: its objects so far, its motion, where it started."""
 
-    __slots__ = ("line", "inputs", "motion", "outputs", "object_line", "states", "state_lines")
+    __slots__ = ("line", "inputs", "motion", "outputs", "object_line", "states", "state_lines", "object_lineno",
+                 "output_lines")
 
     def __init__(self) -> None:
         self.line: int | None = None
@@ -48,6 +58,8 @@ class _UnitBuilder:
         self.object_line: str | None = None
         self.states: list[State] = []
         self.state_lines: list[str] = []
+        self.object_lineno = 0
+        self.output_lines: list[int] = []
 
 
 class _Parser:
@@ -190,6 +202,7 @@ class _Parser:
         unit = self._begin()
         self._close_object(unit)
         unit.object_line = line
+        unit.object_lineno = self._lineno
 
     def _parse_object(self, fields: list[str]) -> tuple:
         """(object id, label, moving, goal, goal field) of an O line."""
@@ -225,7 +238,11 @@ class _Parser:
             object_id, label, moving, goal, goal_field = self._object_cache[unit.object_line]
             node = ObjectNode(label, tuple(unit.states), object_id)
             ref = self._ref_cache[key] = ObjectRef(node, moving, goal, goal_field)
-        (unit.inputs if unit.motion is None else unit.outputs).append(ref)
+        if unit.motion is None:
+            unit.inputs.append(ref)
+        else:
+            unit.outputs.append(ref)
+            unit.output_lines.append(unit.object_lineno)
         unit.object_line = None
         unit.states = []
         unit.state_lines = []
@@ -270,10 +287,9 @@ class _Parser:
 
     def _motion(self, fields: list[str]) -> None:
         unit = self._begin()
-        if unit.motion is not None:
-            raise self._fail(fields, 0, "expected O, S or // after the motion of this unit, "
-                             f"found a second motion line {fields[0].strip()!r}")
         self._close_object(unit)
+        if unit.motion is not None:
+            unit = self._split(unit, fields)
         if not unit.inputs:
             raise self._fail(fields, 0, "expected an input object line (O) before the motion line "
                              f"{fields[0].strip()!r}")
@@ -282,7 +298,7 @@ class _Parser:
         composite = label.endswith("*")
         if composite:
             label = label[:-1]
-        index, times = self._times(fields)
+        index, times, intervals = self._times(fields)
         executor = None
         if index < len(fields) and (fields[index].strip().casefold() in EXECUTORS or not fields[index].strip()):
             executor = fields[index].strip() or None
@@ -295,19 +311,50 @@ class _Parser:
         if index < len(fields):
             raise self._fail(fields, index,
                              f"expected the end of the motion line, found {fields[index].strip()!r}")
-        unit.motion = MotionNode(label, times[0], times[1], composite, executor, success_rate, motion_id)
+        unit.motion = MotionNode(label, times[0], times[1], composite, executor, success_rate, motion_id, intervals)
 
-    def _times(self, fields: list[str]) -> tuple[int, tuple[str | None, str | None]]:
-        """Read the times after the motion label; return the next field index and (start, end)."""
+    def _split(self, unit: _UnitBuilder, fields: list[str]) -> _UnitBuilder:
+        """A second motion line where a ``//`` was left out: end the unit before the first object read again.
+
+        The objects after the first motion that begin with one already among
+        its outputs are taken as the next unit's inputs; strictly, or when no
+        object is read again, it is an error.
+        """
+        seen: set = set()
+        cut = None
+        for index, ref in enumerate(unit.outputs):
+            if ref.node in seen:
+                cut = index
+                break
+            seen.add(ref.node)
+        if self.strict or cut is None:
+            raise self._fail(fields, 0, "expected O, S or // after the motion of this unit, "
+                             f"found a second motion line {fields[0].strip()!r}")
+        following = _UnitBuilder()
+        following.line = unit.output_lines[cut]
+        following.inputs = unit.outputs[cut:]
+        unit.outputs, unit.output_lines = unit.outputs[:cut], unit.output_lines[:cut]
+        self.units.append(FunctionalUnit(tuple(unit.inputs), unit.motion, tuple(unit.outputs),
+                                         self.sources, unit.line))
+        self._warn_at(following.line, f"a second motion line ({self._lineno}) without '//' before it: "
+                      f"the unit is split before line {following.line}, the first object read again")
+        self._unit = following
+        return following
+
+    def _times(self, fields: list[str]) -> tuple[int, tuple[str | None, str | None], tuple]:
+        """Read the times after the motion label; return the next field index, (start, end) and the intervals."""
+        intervals: tuple = ()
         if len(fields) > 2 and fields[2].lstrip().startswith("<"):
             group = fields[2].strip()
+            inner = group[1:-1] if group.endswith(">") else group[1:]
             if not group.endswith(">"):
-                end = self._indent + sum(len(field) + 1 for field in fields[:3]) - 1
-                raise self._error(end, 1, f"expected '>' to close the times {group!r}, found end of field")
-            parts = [part.strip() or None for part in group[1:-1].split(",")]
-            if len(parts) > 2:
-                raise self._fail(fields, 2, f"expected <start,end> or <time>, found {group!r}")
-            times = (parts[0], parts[-1])
+                self._warn_at(self._lineno, f"expected '>' to close the times {group!r}; read as '{group}>'")
+            read = parse_time_group(inner)
+            if read is None:
+                raise self._fail(fields, 2, f"expected <start,end>, <time> or <start-end,...>, found {group!r}")
+            times, intervals, notes = read
+            for note in notes:
+                self._warn_at(self._lineno, note)
             index = 3
         else:
             index = 2
@@ -315,9 +362,9 @@ class _Parser:
                 index += 1
             given = [field.strip() or None for field in fields[2:index]]
             times = (given[0] if given else None, given[1] if len(given) > 1 else None)
-        for warning in unusual_times(*times):
+        for warning in unusual_times(*times, intervals):
             self._warn_at(self._lineno, warning)
-        return index, times
+        return index, times, intervals
 
     def _rate(self, fields: list[str], index: int, expected: str) -> float:
         text = fields[index].strip()
@@ -416,11 +463,20 @@ def _state_line(state: State) -> str:
     return line
 
 
+def _times_fields(motion: MotionNode) -> tuple[str, ...]:
+    """The time fields of a motion line; ``<,>`` when there are none, which the reference tools need."""
+    if motion.intervals:
+        return ("<" + ",".join(f"{start or ''}-{end or ''}" for start, end in motion.intervals) + ">",)
+    if motion.start is None or motion.end is None:
+        return (f"<{motion.start or ''},{motion.end or ''}>",)
+    return motion.start, motion.end
+
+
 def _motion_line(motion: MotionNode) -> str:
     rate = "" if motion.success_rate is None else repr(motion.success_rate)
-    fields = (motion.start or "", motion.end or "", motion.executor or "", rate)
     label = motion.motion_type + ("*" if motion.composite else "")
-    return "\t".join((f"M{_id(motion.motion_id)}", label, *fields)).rstrip("\t")
+    fields = (f"M{_id(motion.motion_id)}", label, *_times_fields(motion), motion.executor or "", rate)
+    return "\t".join(fields).rstrip("\t")
 
 
 def generate_foon(foon: FoonLike) -> Iterator[str]:
@@ -436,7 +492,7 @@ def generate_foon(foon: FoonLike) -> Iterator[str]:
     //
     O egg 1
     S whole
-    M crack
+    M crack <,>
     O egg
     S cracked
     //

@@ -135,7 +135,10 @@ class MotionNode:
     """A manipulation: its motion type and, as annotated, when it happened.
 
     ``start`` and ``end`` keep the annotation's time text (``1:10``,
-    ``1:10:25``, ``Assumed``) or None when absent. ``composite`` marks a
+    ``1:10:25``, ``Assumed``) or None when absent. ``intervals`` keeps every
+    ``(start, end)`` of an annotation written as intervals
+    (``<0:58-1:03,1:40-1:50>``), in order; ``start`` and ``end`` are then
+    the first start and the last end. ``composite`` marks a
     label written with a trailing ``*``; ``executor`` and ``success_rate``
     are the weighted FOON's Robot/Human field and success rate. Only
     ``motion_type`` takes part in a functional unit's identity.
@@ -148,9 +151,12 @@ class MotionNode:
     executor: str | None = None
     success_rate: float | None = None
     motion_id: int | None = field(default=None, compare=False)
+    intervals: tuple[tuple[str | None, str | None], ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "motion_type", normalize_label(self.motion_type))
+        if self.intervals:
+            object.__setattr__(self, "intervals", tuple(map(tuple, self.intervals)))
 
     def __str__(self) -> str:
         return self.motion_type

@@ -67,7 +67,7 @@ def relabel_unit(unit: FunctionalUnit, index: LabelIndex, aliases: Aliases | Non
     motion_type, motion_id = relabel.label(MOTION, "", motion.motion_type, motion.motion_id, MOTION)
     outputs = tuple(map(relabel.ref, unit.outputs))
     new_motion = MotionNode(motion_type, motion.start, motion.end, motion.composite, motion.executor,
-                            motion.success_rate, motion_id)
+                            motion.success_rate, motion_id, motion.intervals)
     new_unit = FunctionalUnit(inputs, new_motion, outputs, unit.sources, unit.line)
     initial = {}
     final = {}

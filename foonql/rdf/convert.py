@@ -121,6 +121,8 @@ def unit_lines(unit: FunctionalUnit, iri: str, sequence: int) -> list[str]:
     for prop, value in (("startTime", motion.start), ("endTime", motion.end), ("executor", motion.executor)):
         if value is not None:
             parts.append(f"foon:{prop} {_lit(value)}")
+    if motion.intervals:
+        parts.append(f"foon:intervals {_lit(_intervals_text(motion.intervals))}")
     if motion.composite:
         parts.append("foon:composite true")
     if motion.success_rate is not None:
@@ -133,6 +135,16 @@ def unit_lines(unit: FunctionalUnit, iri: str, sequence: int) -> list[str]:
     lines += _occurrence_lines(unit_ref, "out", unit.outputs)
     lines += (provenance_line(iri, name) for name in sorted(unit.sources))
     return lines
+
+
+def _intervals_text(intervals: tuple) -> str:
+    return ",".join(f"{start or ''}-{end or ''}" for start, end in intervals)
+
+
+def _intervals(text: str | None) -> tuple:
+    if not text:
+        return ()
+    return tuple(tuple(part.partition("-")[::2]) for part in text.split(","))
 
 
 def provenance_line(iri: str, source_name: str) -> str:
@@ -175,10 +187,11 @@ def network_from_rows(units, occurrences, nodes, states, ingredients, sources) -
     for unit, name in sources:
         unit_sources[unit].add(name)
     network = FoonNetwork()
-    for unit, _sequence, motion_type, motion_id, start, end, composite, executor, rate in sorted(
+    for unit, _sequence, motion_type, motion_id, start, end, composite, executor, rate, intervals in sorted(
         units, key=lambda row: (row[1], row[0])
     ):
-        motion = MotionNode(motion_type, start, end, bool(composite), executor, rate, motion_id)
+        motion = MotionNode(motion_type, start, end, bool(composite), executor, rate, motion_id,
+                            _intervals(intervals))
         inputs = tuple(ref for _, ref in sorted(refs.get((unit, "in"), ()), key=_first))
         outputs = tuple(ref for _, ref in sorted(refs.get((unit, "out"), ()), key=_first))
         network.add(FunctionalUnit(inputs, motion, outputs, frozenset(unit_sources.get(unit, ()))))

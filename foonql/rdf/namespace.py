@@ -46,6 +46,7 @@ class FOON(DefinedNamespace):
     motionType: URIRef
     startTime: URIRef
     endTime: URIRef
+    intervals: URIRef
     composite: URIRef
     executor: URIRef
     successRate: URIRef

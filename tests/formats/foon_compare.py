@@ -20,7 +20,7 @@ def unit_fields(unit: FunctionalUnit) -> tuple:
     return (
         tuple(map(ref_fields, unit.inputs)),
         (motion.motion_id, motion.motion_type, motion.start, motion.end, motion.composite,
-         motion.executor, motion.success_rate),
+         motion.executor, motion.success_rate, motion.intervals),
         tuple(map(ref_fields, unit.outputs)),
     )
 

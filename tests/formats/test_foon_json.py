@@ -81,7 +81,7 @@ def test_a_document_without_a_name_takes_the_source_as_name():
     ({"format": "foon", "version": 1, "units": [], "extra": 1}, "t.json: $: unexpected key 'extra' (expected one "
      "of format, version, name, videos, comments, units)"),
     (_doc(motion={"typ": "crack"}), "t.json: $.units[0].motion: unexpected key 'typ' (expected one of id, type, "
-     "composite, start, end, executor, success_rate)"),
+     "composite, start, end, intervals, executor, success_rate)"),
     (_doc(motion={}), "t.json: $.units[0].motion: missing key 'type'"),
     (_doc(motion={"type": 3}), "t.json: $.units[0].motion.type: expected a non-empty string, found 3"),
     (_doc(motion={"type": " "}), 't.json: $.units[0].motion.type: expected a non-empty string, found " "'),

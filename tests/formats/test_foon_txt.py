@@ -183,10 +183,8 @@ ERRORS = [
      "found 'high'"),
     ("O1\tegg\t1\nM1\tcrack\t0:01\t0:02\tRobot\t0.5\tx\n",
      "t.txt:2:30: expected the end of the motion line, found 'x'"),
-    ("O1\tegg\t1\nM1\tcrack\t<0:01,0:02\n", "t.txt:2:20: expected '>' to close the times '<0:01,0:02', found end "
-     "of field"),
-    ("O1\tegg\t1\nM1\tcrack\t<0:01,0:02,0:03>\n", "t.txt:2:10: expected <start,end> or <time>, found "
-     "'<0:01,0:02,0:03>'"),
+    ("O1\tegg\t1\nM1\tcrack\t<0:01,0:02,0:03>\n", "t.txt:2:10: expected <start,end>, <time> or <start-end,...>, "
+     "found '<0:01,0:02,0:03>'"),
 ]
 
 
