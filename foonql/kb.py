@@ -27,7 +27,8 @@ from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
 from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, rdf_text, read_rdf
-from foonql.rdf.merge import SourceInfo, merge_units
+from foonql.rdf.iris import content_digest, source_iri
+from foonql.rdf.merge import SourceInfo, merge_units, source_names
 
 __all__ = [
     "DATASET_NAMES",
@@ -122,9 +123,15 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
     foon_paths = [path for path in paths if path not in rdf_files]
     batch = FoonNetwork()
     sources: dict[str, SourceInfo] = {}
-    for subgraph in read_subgraphs(foon_paths, show_progress=show_progress) if foon_paths else ():
-        batch.add_all(subgraph.units)
-        sources[subgraph.name] = SourceInfo(subgraph.videos, len(subgraph.units))
+    files = list(iter_foon_files(foon_paths)) if foon_paths else []
+    subgraphs = read_subgraphs(files, show_progress=show_progress)
+    digests = [content_digest(path.read_bytes()) for path in files]
+    names = source_names(kb, [(subgraph.name, digest) for subgraph, digest in zip(subgraphs, digests)])
+    for subgraph, digest, name in zip(subgraphs, digests, names):
+        named = frozenset({name})
+        batch.add_all(unit if unit.sources == named else unit.with_sources(named) for unit in subgraph.units)
+        sources[name] = SourceInfo(subgraph.videos, len(subgraph.units), digest,
+                                   str(source_iri(subgraph.name, digest)))
     for path in rdf_files:
         network, rdf_sources = read_rdf(path)
         batch.add_all(network)

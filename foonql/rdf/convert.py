@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping
 from functools import lru_cache
 
 from rdflib import Literal
@@ -24,7 +24,6 @@ from foonql.rdf.iris import (
     node_hash,
     node_iri,
     object_type_iri,
-    source_iri,
     state_type_iri,
 )
 from foonql.rdf.namespace import FOON, FOONID, PROV
@@ -112,8 +111,11 @@ def _occurrence_lines(unit_ref: str, side: str, refs: tuple[ObjectRef, ...]) -> 
         yield " ; ".join(parts) + " ."
 
 
-def unit_lines(unit: FunctionalUnit, iri: str, sequence: int) -> list[str]:
-    """Statements of one new unit: its motion node, occurrences, sequence and provenance."""
+def unit_lines(unit: FunctionalUnit, iri: str, sequence: int, source_iris: Mapping[str, str]) -> list[str]:
+    """Statements of one new unit: its motion node, occurrences, sequence and provenance.
+
+    ``source_iris`` gives the IRI of each of the unit's source names.
+    """
     unit_ref = _i(iri)
     motion = unit.motion
     motion_ref = f"{unit_ref[:-1]}/motion>"
@@ -133,7 +135,7 @@ def unit_lines(unit: FunctionalUnit, iri: str, sequence: int) -> list[str]:
     ]
     lines += _occurrence_lines(unit_ref, "in", unit.inputs)
     lines += _occurrence_lines(unit_ref, "out", unit.outputs)
-    lines += (provenance_line(iri, name) for name in sorted(unit.sources))
+    lines += (provenance_line(iri, source_iris[name]) for name in sorted(unit.sources))
     return lines
 
 
@@ -147,14 +149,17 @@ def _intervals(text: str | None) -> tuple:
     return tuple(tuple(part.partition("-")[::2]) for part in text.split(","))
 
 
-def provenance_line(iri: str, source_name: str) -> str:
-    """The triple saying that unit ``iri`` was seen in source ``source_name``."""
-    return f"{_i(iri)} prov:wasDerivedFrom {_i(source_iri(source_name))} ."
+def provenance_line(iri: str, source: str) -> str:
+    """The triple saying that unit ``iri`` was seen in the source of IRI ``source``."""
+    return f"{_i(iri)} prov:wasDerivedFrom {_i(source)} ."
 
 
-def source_lines(name: str, videos: Iterable[str], units_read: int | None) -> list[str]:
-    """Triples of one source file: its class, name, units read and the videos it was derived from."""
-    parts = [f"{_i(source_iri(name))} a foon:Source ; rdfs:label {_lit(name)}"]
+def source_lines(iri: str, name: str, videos: Iterable[str], units_read: int | None,
+                 digest: str | None = None) -> list[str]:
+    """Triples of one source file: its class, name, hash, units read and the videos it was derived from."""
+    parts = [f"{_i(iri)} a foon:Source ; rdfs:label {_lit(name)}"]
+    if digest is not None:
+        parts.append(f"foon:contentHash {_lit(digest)}")
     if units_read is not None:
         parts.append(f"foon:unitsRead {int(units_read)}")
     parts += (f"prov:wasDerivedFrom <{video}>" if _URL.fullmatch(video) else f"rdfs:comment {_lit(video)}"

@@ -51,7 +51,9 @@ def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dic
     except (SyntaxError, ValueError, OSError) as error:
         raise FoonFormatError(f"{path}: {error}") from error
     scratch.changed()
-    sources = {name: SourceInfo(videos, count) for name, (count, videos) in scratch.source_files().items()}
+    identities = scratch.source_identities()
+    sources = {name: SourceInfo(videos, count, identities[name][1], identities[name][0])
+               for name, (count, videos) in scratch.source_files().items()}
     return scratch.network(), sources
 
 

@@ -22,6 +22,7 @@ __all__ = [
     "state_type_iri",
     "motion_type_iri",
     "source_iri",
+    "content_digest",
     "node_iri",
     "unit_iri",
     "label_of_type_iri",
@@ -46,8 +47,16 @@ def motion_type_iri(label: str) -> URIRef:
     return URIRef(f"{_BASE}motion/{quote(label, safe='')}")
 
 
-def source_iri(name: str) -> URIRef:
-    return URIRef(f"{_BASE}source/{quote(name, safe='')}")
+def content_digest(data: bytes) -> str:
+    """The hash of a source file's bytes (20 hex digits)."""
+    return hashlib.blake2b(data, digest_size=10).hexdigest()
+
+
+def source_iri(name: str, digest: str | None = None) -> URIRef:
+    """A source's IRI: from its relative path and content hash, or (without a hash) from its name alone."""
+    if digest is None:
+        return URIRef(f"{_BASE}source/{quote(name, safe='')}")
+    return URIRef(f"{_BASE}source/{_digest(name + chr(0) + digest)}")
 
 
 def label_of_type_iri(iri: str) -> str:

@@ -31,22 +31,35 @@ from foonql.rdf.iris import (
     motion_type_iri,
     node_iri,
     object_type_iri,
+    source_iri,
     state_type_iri,
     unit_iri,
 )
 from foonql.rdf.store import KnowledgeBase
 
-__all__ = ["MergeReport", "SourceInfo", "merge_subgraphs", "merge_units"]
+__all__ = ["MergeReport", "SourceInfo", "merge_subgraphs", "merge_units", "source_names"]
 
 _EXISTING = """SELECT ?iri WHERE {{ VALUES ?iri {{ {values} }} ?iri a ?class }}"""
 
 
 @dataclass(frozen=True, slots=True)
 class SourceInfo:
-    """What the store keeps of a source file: the videos it annotates and its unit count."""
+    """What the store keeps of a source file: the videos it annotates, its unit count and its identity.
+
+    A file is identified by its path relative to what was loaded and the
+    ``digest`` of its content, which make its ``iri``
+    (:func:`~foonql.rdf.iris.source_iri`): the same file loaded again is the
+    same source, two files of one name are two. Without an ``iri`` the
+    source is identified by its name alone.
+    """
 
     videos: tuple[str, ...] = ()
     units_read: int | None = None
+    digest: str | None = None
+    iri: str | None = None
+
+    def iri_for(self, name: str) -> str:
+        return self.iri or str(source_iri(name))
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,6 +141,30 @@ def _existing(kb: KnowledgeBase, iris: Iterable[str]) -> set[str]:
     return {str(row[0]) for row in kb.query(_EXISTING.format(values=values))}
 
 
+def source_names(kb: KnowledgeBase, files: Iterable[tuple[str, str]]) -> list[str]:
+    """The name each file ``(relative path, content digest)`` goes by in ``kb``.
+
+    A file the store already holds keeps its stored name; otherwise its name
+    is its path, followed by the start of its digest when another source
+    (stored, or earlier in ``files``) already has that name.
+    """
+    try:
+        stored = dict(kb.named_select("read_source_names"))
+    except StoreError as error:
+        raise MergeError(f"merge aborted, nothing changed: {error}") from error
+    taken = set(stored.values())
+    names = []
+    for path, digest in files:
+        iri = str(source_iri(path, digest))
+        name = stored.get(iri)
+        if name is None:
+            name = path if path not in taken else f"{path} [{digest[:8]}]"
+            stored[iri] = name
+            taken.add(name)
+        names.append(name)
+    return names
+
+
 def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeReport:
     """Merge the units of ``subgraphs`` into ``kb`` as one transaction; return what changed.
 
@@ -147,6 +184,9 @@ def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeRe
 def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, SourceInfo]) -> MergeReport:
     """Merge the unique units of ``batch``, read from ``sources``, into ``kb`` in one update."""
     units = {str(unit_iri(unit)): unit for unit in batch}
+    source_iris = {name: info.iri_for(name) for name, info in sources.items()}
+    for name in batch.sources() - source_iris.keys():
+        source_iris[name] = str(source_iri(name))
     nodes = {str(node_iri(node)): node for node in batch.object_nodes(3).values()}
     labels = _labels(batch)
     type_iris = {
@@ -155,7 +195,7 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
         for label in labels[kind]
     }
     try:
-        known = _existing(kb, [*units, *nodes, *type_iris.values()])
+        known = _existing(kb, [*units, *nodes, *type_iris.values(), *source_iris.values()])
         used = _used_numbers(kb)
         sequence = kb.unit_count()
         triples_before = kb.triple_count()
@@ -164,7 +204,8 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
 
     lines: list[str] = []
     for name, info in sources.items():
-        lines += source_lines(name, info.videos, info.units_read)
+        if source_iris[name] not in known:
+            lines += source_lines(source_iris[name], name, info.videos, info.units_read, info.digest)
     for kind in _KINDS:
         new = [label for label in labels[kind] if type_iris[(kind, label)] not in known]
         for label, number in _numbered(labels[kind], new, used[kind]).items():
@@ -175,9 +216,9 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
     added = 0
     for iri, unit in units.items():
         if iri in known:
-            lines += (provenance_line(iri, name) for name in sorted(unit.sources))
+            lines += (provenance_line(iri, source_iris[name]) for name in sorted(unit.sources))
         else:
-            lines += unit_lines(unit, iri, sequence + added)
+            lines += unit_lines(unit, iri, sequence + added, source_iris)
             added += 1
     try:
         kb.update(BASE + "INSERT DATA {\n" + "\n".join(lines) + "\n}")

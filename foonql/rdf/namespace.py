@@ -50,6 +50,7 @@ class FOON(DefinedNamespace):
     composite: URIRef
     executor: URIRef
     successRate: URIRef
+    contentHash: URIRef
     unitsRead: URIRef
 
 

@@ -167,11 +167,15 @@ class KnowledgeBase:
     def source_files(self) -> dict[str, tuple[int | None, tuple[str, ...]]]:
         """Every source file: (units read from it, the videos it annotates)."""
         files: dict[str, tuple[int | None, list[str]]] = {}
-        for name, units_read, video in self.named_select("read_source_files"):
+        for name, units_read, video, _iri, _digest in self.named_select("read_source_files"):
             count, videos = files.setdefault(name, (units_read, []))
             if video is not None:
                 videos.append(video)
         return {name: (count, tuple(sorted(videos))) for name, (count, videos) in files.items()}
+
+    def source_identities(self) -> dict[str, tuple[str, str | None]]:
+        """Every source's name with its IRI and content hash (None for a source known by name alone)."""
+        return {name: (iri, digest) for name, _, _, iri, digest in self.named_select("read_source_files")}
 
     def unit_count(self) -> int:
         return self.named_select("count_units")[0][0]

@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from foonql.formats import read_foon
-from foonql.rdf import merge_subgraphs, open_kb
+from foonql.kb import load
+from foonql.rdf import open_kb
 from tests.conftest import foon111_files
 
 
@@ -15,10 +16,10 @@ def foon111_subgraphs(foon111_dir):
 
 
 @pytest.fixture(scope="session")
-def foon111_kb(foon111_subgraphs):
-    """An in-memory knowledge base holding the merged FOON-111 (do not modify it)."""
+def foon111_kb(foon111_dir):
+    """An in-memory knowledge base holding the merged FOON-111, loaded as users load it (do not modify it)."""
     kb = open_kb()
-    merge_subgraphs(kb, foon111_subgraphs)
+    load(kb, [foon111_dir], show_progress=False)
     return kb
 
 
