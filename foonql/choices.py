@@ -14,6 +14,7 @@ __all__ = [
     "MAX_DRAWN_UNITS",
     "EXPORT_FORMATS",
     "EXPORT_SUFFIXES",
+    "EXPORT_SUFFIXES_ALSO",
 ]
 
 CENTRALITY_MEASURES = ("degree", "eigenvector", "katz")
@@ -31,8 +32,11 @@ FREQUENCY_COUNTS = ("units", "occurrences")
 MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""
 
-EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json")
-"""Formats the knowledge base exports to: three RDF syntaxes, FOON text and FOON JSON."""
+EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json", "foon-json")
+"""Formats the knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON and the reference tools' JSON."""
 
 EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json"}
 """The export format a file name's suffix stands for."""
+
+EXPORT_SUFFIXES_ALSO = {".json": ("foon-json",)}
+"""Other formats a suffix may be given for with ``--format`` (the reference tools' JSON is also ``.json``)."""

@@ -15,10 +15,12 @@ from foonql.choices import EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
 from foonql.errors import FoonValueError
 from foonql.formats import (
+    generate_fga_json,
     generate_foon,
     generate_foon_json,
     iter_foon_files,
     read_subgraph,
+    write_fga_json,
     write_foon,
     write_foon_json,
 )
@@ -165,13 +167,18 @@ def stats(kb: KnowledgeBase) -> dict[str, int]:
 
 
 def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
-    """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text) or json."""
+    """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text), json or foon-json.
+
+    ``foon-json`` is the reference FOON tools' JSON (:mod:`foonql.formats.fga_json`).
+    """
     if fmt in RDF_FORMATS:
         export_rdf(kb, path, fmt)
     elif fmt == "foon":
         write_foon(kb.network(), path)
     elif fmt == "json":
         write_foon_json(kb.network(), path)
+    elif fmt == "foon-json":
+        write_fga_json(kb.network(), path)
     else:
         raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")
 
@@ -184,4 +191,6 @@ def export_text(kb: KnowledgeBase, fmt: str) -> str:
         return "".join(line + "\n" for line in generate_foon(kb.network()))
     if fmt == "json":
         return generate_foon_json(kb.network())
+    if fmt == "foon-json":
+        return generate_fga_json(kb.network())
     raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from foonql.choices import EXPORT_FORMATS, EXPORT_SUFFIXES
+from foonql.choices import EXPORT_FORMATS, EXPORT_SUFFIXES, EXPORT_SUFFIXES_ALSO
 from foonql.cli._paths import STDOUT, output_file_or_stdout
 from foonql.errors import FoonValueError
 from foonql.wording import counted
@@ -68,7 +68,7 @@ def export_format(fmt: str | None, output: Path | str) -> str:
     suffix = "" if output == STDOUT else Path(output).suffix.lower()
     implied = EXPORT_SUFFIXES.get(suffix)
     if fmt is not None:
-        if implied is not None and implied != fmt:
+        if implied is not None and implied != fmt and fmt not in EXPORT_SUFFIXES_ALSO.get(suffix, ()):
             raise FoonValueError(f"--format {fmt} contradicts the suffix of {output}, which stands for {implied}")
         return fmt
     if output == STDOUT:

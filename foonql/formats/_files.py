@@ -1,4 +1,4 @@
-"""FOON files on disk: expanding folders, reading and checking a file by its suffix."""
+"""FOON files on disk: expanding folders, reading and checking a file by its suffix (and a JSON file by its keys)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,9 @@ from pathlib import Path
 
 from foonql.errors import FoonFormatError, FoonValueError
 from foonql.formats._common import read_text
-from foonql.formats.foon_json import read_foon_json, validate_foon_json
+from foonql.formats.fga_json import is_fga_json, parse_fga_json, validate_fga_json
+from foonql.formats.foon_json import decode_json, parse_foon_json, validate_foon_json
+from foonql.formats.ttg_json import is_ttg_json, parse_ttg_json, validate_ttg_json
 from foonql.formats.foon_txt import read_foon, validate_foon
 from foonql.model import Subgraph
 
@@ -54,15 +56,29 @@ def _suffix(path: Path) -> str:
 
 
 def read_subgraph(path: str | os.PathLike, *, strict: bool = False) -> Subgraph:
-    """Read a FOON file in the format its suffix names (``.txt`` text, ``.json`` JSON).
+    """Read a FOON file in the format its suffix names (``.txt`` text, ``.json`` one of three JSON dialects).
 
     ``strict`` makes a text unit without a motion line an error (see
     :func:`~foonql.formats.parse_foon`).
     """
     path = Path(path)
     if _suffix(path) == ".json":
-        return read_foon_json(path)
+        doc = decode_json(read_text(path), path.name)
+        return _json_dialect(doc)[0](doc, path.name)
     return read_foon(path, strict=strict)
+
+
+def _json_dialect(doc: object) -> tuple:
+    """The (parse, validate) functions of a decoded JSON document's dialect, told by its shape.
+
+    foonql's own JSON (``"format": "foon"``), the reference tools' (a
+    ``functional_units`` key) or task-tree-generation's (a list of units).
+    """
+    if is_fga_json(doc):
+        return parse_fga_json, validate_fga_json
+    if is_ttg_json(doc):
+        return parse_ttg_json, validate_ttg_json
+    return parse_foon_json, validate_foon_json
 
 
 def check_foon(path: str | os.PathLike) -> tuple[list[FoonFormatError], list[str]]:
@@ -79,5 +95,9 @@ def check_foon(path: str | os.PathLike) -> tuple[list[FoonFormatError], list[str
     except FoonFormatError as error:
         return [error], []
     if suffix == ".json":
-        return validate_foon_json(text, path.name)
+        try:
+            doc = decode_json(text, path.name)
+        except FoonFormatError as error:
+            return [error], []
+        return _json_dialect(doc)[1](doc, path.name)
     return validate_foon(text, path.name)

@@ -29,6 +29,8 @@ __all__ = [
     "write_foon_json",
     "validate_foon_json",
     "FORMAT_VERSION",
+    "JsonChecks",
+    "decode_json",
 ]
 
 FORMAT_VERSION = 1
@@ -39,8 +41,8 @@ _STATE_KEYS = ("id", "label", "ingredients", "related")
 _MOTION_KEYS = ("id", "type", "composite", "start", "end", "intervals", "executor", "success_rate")
 
 
-class _Reader:
-    """Turns a decoded JSON document into a subgraph, checking every value on the way."""
+class JsonChecks:
+    """Checks of decoded JSON values that name the JSON path of a bad one; collects errors and warnings."""
 
     def __init__(self, source: str, recover: bool = False):
         self.source = source
@@ -92,7 +94,28 @@ class _Reader:
         values = self.typed(obj, key, path, list, "a list", ())
         return [read(value, f"{path}.{key}[{index}]") for index, value in enumerate(values)]
 
-    # -- the document --------------------------------------------------------
+    def document(self, doc: Any) -> Subgraph:
+        raise NotImplementedError
+
+    def problems(self, text_or_obj: Any) -> tuple[list[FoonFormatError], list[str]]:
+        """Every problem of a document (read with ``recover``): one error per bad unit, and the warnings."""
+        try:
+            subgraph = self.document(decode_json(text_or_obj, self.source))
+        except FoonFormatError as error:
+            return [*self.errors, error], self.warnings
+        return self.errors, list(subgraph.warnings)
+
+    def intervals(self, motion: dict, path: str) -> tuple[tuple[str | None, str | None], ...]:
+        values = self.typed(motion, "intervals", path, list, "a list of [start, end] pairs", ())
+        for index, pair in enumerate(values):
+            if not (isinstance(pair, list) and len(pair) == 2 and all(t is None or isinstance(t, str) for t in pair)):
+                raise self.fail(f"{path}.intervals[{index}]", "a [start, end] pair of strings or null", pair)
+        return tuple(tuple(pair) for pair in values)
+
+
+class _Reader(JsonChecks):
+    """Turns a decoded foonql JSON document into a subgraph, checking every value on the way."""
+
 
     def document(self, doc: Any) -> Subgraph:
         doc = self.mapping(doc, "$", _DOCUMENT_KEYS, ("format", "version", "units"))
@@ -163,19 +186,13 @@ class _Reader:
             self.intervals(motion, path),
         )
 
-    def intervals(self, motion: dict, path: str) -> tuple[tuple[str | None, str | None], ...]:
-        values = self.typed(motion, "intervals", path, list, "a list of [start, end] pairs", ())
-        for index, pair in enumerate(values):
-            if not (isinstance(pair, list) and len(pair) == 2 and all(t is None or isinstance(t, str) for t in pair)):
-                raise self.fail(f"{path}.intervals[{index}]", "a [start, end] pair of strings or null", pair)
-        return tuple(tuple(pair) for pair in values)
-
 
 def _tuple(kind: type | tuple[type, ...]) -> tuple[type, ...]:
     return kind if isinstance(kind, tuple) else (kind,)
 
 
-def _decode(text_or_obj: str | bytes | Any, source: str) -> Any:
+def decode_json(text_or_obj: str | bytes | Any, source: str) -> Any:
+    """The decoded JSON of a text (or an already decoded object); bad JSON raises naming line and column."""
     if not isinstance(text_or_obj, (str, bytes, bytearray)):
         return text_or_obj
     text = text_or_obj if isinstance(text_or_obj, str) else bytes(text_or_obj).decode("utf-8-sig")
@@ -211,18 +228,13 @@ def parse_foon_json(text_or_obj: str | bytes | dict, source: str = "<string>") -
     >>> sub.warnings
     ('egg.json:$.units[0]: functional unit has no outputs; it is kept and produces nothing',)
     """
-    return _Reader(source).document(_decode(text_or_obj, source))
+    return _Reader(source).document(decode_json(text_or_obj, source))
 
 
 def validate_foon_json(text_or_obj: str | bytes | dict, source: str = "<string>"
                        ) -> tuple[list[FoonFormatError], list[str]]:
     """Every problem of a FOON JSON document: one error per bad unit (or for the document), and the warnings."""
-    reader = _Reader(source, recover=True)
-    try:
-        subgraph = reader.document(_decode(text_or_obj, source))
-    except FoonFormatError as error:
-        return [*reader.errors, error], reader.warnings
-    return reader.errors, list(subgraph.warnings)
+    return _Reader(source, recover=True).problems(text_or_obj)
 
 
 def read_foon_json(path: str | os.PathLike) -> Subgraph:

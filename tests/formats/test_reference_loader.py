@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from foonql.formats import write_foon
+from foonql.formats import write_fga_json, write_foon
 from foonql.kb import load
 from foonql.rdf import open_kb
 from tests.formats.reference_api import reference_api, run_reference_loader
@@ -36,3 +36,20 @@ def test_the_reference_loader_reads_the_foon_text_export_of_merged_foon111(foon1
     counts = run_reference_loader(api, [path])
     assert counts["error"] is None
     assert counts["units"] == REFERENCE_UNITS
+
+
+def test_the_reference_loader_reads_the_reference_json_export_of_merged_foon111(foon111_network, tmp_path):
+    """Its JSON loader calls ``FOON.Object(objectN=...)`` for every input node, a keyword its Object lacks.
+
+    Unpatched it fails on the first unit of any JSON file; with that one keyword
+    taken as the label it reads foonql's export whole: unlike its text loader it
+    keeps a unit without outputs, so it counts foonql's 2,212 units (and one more
+    at levels 2 and 1).
+    """
+    api = reference_api()
+    path = tmp_path / "universal.json"
+    write_fga_json(foon111_network, path)
+    assert "objectN" in run_reference_loader(api, [path])["error"]
+    counts = run_reference_loader(api, [path], patch_json=True)
+    assert counts["error"] is None
+    assert counts["units"] == [unit + 1 for unit in REFERENCE_UNITS]
