@@ -29,6 +29,8 @@ __all__ = [
     "write_foon_json",
     "validate_foon_json",
     "FORMAT_VERSION",
+    "JsonChecks",
+    "decode_json",
 ]
 
 FORMAT_VERSION = 1
@@ -36,11 +38,11 @@ _DOCUMENT_KEYS = ("format", "version", "name", "videos", "comments", "units")
 _UNIT_KEYS = ("line", "sources", "inputs", "motion", "outputs")
 _OBJECT_KEYS = ("id", "label", "moving", "goal", "goal_field", "states")
 _STATE_KEYS = ("id", "label", "ingredients", "related")
-_MOTION_KEYS = ("id", "type", "composite", "start", "end", "executor", "success_rate")
+_MOTION_KEYS = ("id", "type", "composite", "start", "end", "intervals", "executor", "success_rate")
 
 
-class _Reader:
-    """Turns a decoded JSON document into a subgraph, checking every value on the way."""
+class JsonChecks:
+    """Checks of decoded JSON values that name the JSON path of a bad one; collects errors and warnings."""
 
     def __init__(self, source: str, recover: bool = False):
         self.source = source
@@ -92,7 +94,28 @@ class _Reader:
         values = self.typed(obj, key, path, list, "a list", ())
         return [read(value, f"{path}.{key}[{index}]") for index, value in enumerate(values)]
 
-    # -- the document --------------------------------------------------------
+    def document(self, doc: Any) -> Subgraph:
+        raise NotImplementedError
+
+    def problems(self, text_or_obj: Any) -> tuple[list[FoonFormatError], list[str]]:
+        """Every problem of a document (read with ``recover``): one error per bad unit, and the warnings."""
+        try:
+            subgraph = self.document(decode_json(text_or_obj, self.source))
+        except FoonFormatError as error:
+            return [*self.errors, error], self.warnings
+        return self.errors, list(subgraph.warnings)
+
+    def intervals(self, motion: dict, path: str) -> tuple[tuple[str | None, str | None], ...]:
+        values = self.typed(motion, "intervals", path, list, "a list of [start, end] pairs", ())
+        for index, pair in enumerate(values):
+            if not (isinstance(pair, list) and len(pair) == 2 and all(t is None or isinstance(t, str) for t in pair)):
+                raise self.fail(f"{path}.intervals[{index}]", "a [start, end] pair of strings or null", pair)
+        return tuple(tuple(pair) for pair in values)
+
+
+class _Reader(JsonChecks):
+    """Turns a decoded foonql JSON document into a subgraph, checking every value on the way."""
+
 
     def document(self, doc: Any) -> Subgraph:
         doc = self.mapping(doc, "$", _DOCUMENT_KEYS, ("format", "version", "units"))
@@ -128,7 +151,7 @@ class _Reader:
         if not outputs:
             self.warnings.append(f"{self.source}:{path}: {NO_OUTPUTS}")
         self.warnings.extend(f"{self.source}:{path}.motion: {warning}"
-                             for warning in unusual_times(motion.start, motion.end))
+                             for warning in unusual_times(motion.start, motion.end, motion.intervals))
         return FunctionalUnit(tuple(inputs), motion, tuple(outputs), sources, line)
 
     def object_ref(self, value: Any, path: str) -> ObjectRef:
@@ -160,6 +183,7 @@ class _Reader:
             executor,
             None if rate is None else float(rate),
             self.typed(motion, "id", path, int, "an integer"),
+            self.intervals(motion, path),
         )
 
 
@@ -167,7 +191,8 @@ def _tuple(kind: type | tuple[type, ...]) -> tuple[type, ...]:
     return kind if isinstance(kind, tuple) else (kind,)
 
 
-def _decode(text_or_obj: str | bytes | Any, source: str) -> Any:
+def decode_json(text_or_obj: str | bytes | Any, source: str) -> Any:
+    """The decoded JSON of a text (or an already decoded object); bad JSON raises naming line and column."""
     if not isinstance(text_or_obj, (str, bytes, bytearray)):
         return text_or_obj
     text = text_or_obj if isinstance(text_or_obj, str) else bytes(text_or_obj).decode("utf-8-sig")
@@ -203,18 +228,13 @@ def parse_foon_json(text_or_obj: str | bytes | dict, source: str = "<string>") -
     >>> sub.warnings
     ('egg.json:$.units[0]: functional unit has no outputs; it is kept and produces nothing',)
     """
-    return _Reader(source).document(_decode(text_or_obj, source))
+    return _Reader(source).document(decode_json(text_or_obj, source))
 
 
 def validate_foon_json(text_or_obj: str | bytes | dict, source: str = "<string>"
                        ) -> tuple[list[FoonFormatError], list[str]]:
     """Every problem of a FOON JSON document: one error per bad unit (or for the document), and the warnings."""
-    reader = _Reader(source, recover=True)
-    try:
-        subgraph = reader.document(_decode(text_or_obj, source))
-    except FoonFormatError as error:
-        return [*reader.errors, error], reader.warnings
-    return reader.errors, list(subgraph.warnings)
+    return _Reader(source, recover=True).problems(text_or_obj)
 
 
 def read_foon_json(path: str | os.PathLike) -> Subgraph:
@@ -246,6 +266,7 @@ def _unit_dict(unit: FunctionalUnit, name: str | None) -> dict[str, Any]:
         "inputs": [_object_dict(ref) for ref in unit.inputs],
         "motion": _compact((("id", motion.motion_id), ("type", motion.motion_type),
                             ("composite", motion.composite), ("start", motion.start), ("end", motion.end),
+                            ("intervals", [list(pair) for pair in motion.intervals]),
                             ("executor", motion.executor), ("success_rate", motion.success_rate))),
         "outputs": [_object_dict(ref) for ref in unit.outputs],
     }
