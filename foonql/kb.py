@@ -15,10 +15,12 @@ from foonql.choices import DATASET_NAMES, EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
 from foonql.errors import FoonValueError
 from foonql.formats import (
+    generate_fga_json,
     generate_foon,
     generate_foon_json,
     iter_foon_files,
     read_subgraph,
+    write_fga_json,
     write_foon,
     write_foon_json,
 )
@@ -27,7 +29,8 @@ from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
 from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, rdf_text, read_rdf
-from foonql.rdf.merge import SourceInfo, merge_units
+from foonql.rdf.iris import content_digest, source_iri
+from foonql.rdf.merge import SourceInfo, merge_units, source_names
 
 __all__ = [
     "DATASET_NAMES",
@@ -65,15 +68,17 @@ def _dataset_named(spec: str | os.PathLike) -> str | None:
     return text if text in DATASET_NAMES and not Path(text).exists() else None
 
 
-def open_kb(spec: str | os.PathLike | None = None) -> KnowledgeBase:
+def open_kb(spec: str | os.PathLike | None = None, *, create: bool = True, wait: float = 0.0,
+            timeout: float | None = None) -> KnowledgeBase:
     """Open a knowledge base: in memory (None), a folder, ``http(s)://...``, or a dataset's name.
 
     A packaged dataset's name (``"foon-111"``) opens it read-only in memory
     (:func:`open_dataset`), unless a file or folder of that name exists here:
-    write ``./foon-111`` for a folder of that name.
+    write ``./foon-111`` for a folder of that name. ``create``, ``wait`` and
+    ``timeout`` are those of :func:`foonql.rdf.open_kb`.
     """
     name = None if spec is None else _dataset_named(spec)
-    return open_dataset(name) if name else open_store(spec)
+    return open_dataset(name) if name else open_store(spec, create=create, wait=wait, timeout=timeout)
 
 
 def open_dataset(name: str) -> KnowledgeBase:
@@ -120,9 +125,15 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
     foon_paths = [path for path in paths if path not in rdf_files]
     batch = FoonNetwork()
     sources: dict[str, SourceInfo] = {}
-    for subgraph in read_subgraphs(foon_paths, show_progress=show_progress) if foon_paths else ():
-        batch.add_all(subgraph.units)
-        sources[subgraph.name] = SourceInfo(subgraph.videos, len(subgraph.units))
+    files = list(iter_foon_files(foon_paths)) if foon_paths else []
+    subgraphs = read_subgraphs(files, show_progress=show_progress)
+    digests = [content_digest(path.read_bytes()) for path in files]
+    names = source_names(kb, [(subgraph.name, digest) for subgraph, digest in zip(subgraphs, digests)])
+    for subgraph, digest, name in zip(subgraphs, digests, names):
+        named = frozenset({name})
+        batch.add_all(unit if unit.sources == named else unit.with_sources(named) for unit in subgraph.units)
+        sources[name] = SourceInfo(subgraph.videos, len(subgraph.units), digest,
+                                   str(source_iri(subgraph.name, digest)))
     for path in rdf_files:
         network, rdf_sources = read_rdf(path)
         batch.add_all(network)
@@ -156,13 +167,18 @@ def stats(kb: KnowledgeBase) -> dict[str, int]:
 
 
 def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
-    """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text) or json."""
+    """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text), json or foon-json.
+
+    ``foon-json`` is the reference FOON tools' JSON (:mod:`foonql.formats.fga_json`).
+    """
     if fmt in RDF_FORMATS:
         export_rdf(kb, path, fmt)
     elif fmt == "foon":
         write_foon(kb.network(), path)
     elif fmt == "json":
         write_foon_json(kb.network(), path)
+    elif fmt == "foon-json":
+        write_fga_json(kb.network(), path)
     else:
         raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")
 
@@ -175,4 +191,6 @@ def export_text(kb: KnowledgeBase, fmt: str) -> str:
         return "".join(line + "\n" for line in generate_foon(kb.network()))
     if fmt == "json":
         return generate_foon_json(kb.network())
+    if fmt == "foon-json":
+        return generate_fga_json(kb.network())
     raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")

@@ -46,9 +46,11 @@ class FOON(DefinedNamespace):
     motionType: URIRef
     startTime: URIRef
     endTime: URIRef
+    intervals: URIRef
     composite: URIRef
     executor: URIRef
     successRate: URIRef
+    contentHash: URIRef
     unitsRead: URIRef
 
 
