@@ -336,7 +336,7 @@ class Projection(Node):
 
 @dataclass(frozen=True, slots=True)
 class Export(Node):
-    """``EXPORT format TO "file" ;``; ``format`` from :data:`~foonql.query.tokens.EXPORT_FORMATS`."""
+    """``EXPORT format TO "file" ;``; ``format`` from :data:`~foonql.query.tokens.EXPORT_WORDS`."""
 
     format: str
     path: str

@@ -665,7 +665,7 @@ _analysis_options = (at_level, top, bottom, plot)
 # measure ::= "DEGREE" | "EIGENVECTOR" | "KATZ"
 measure = _choice(tokens.CENTRALITY_MEASURES)
 # format ::= "TURTLE" | "NTRIPLES" | "JSONLD" | "FOON" | "JSON"
-export_format = _choice(tokens.EXPORT_FORMATS)
+export_format = _choice(tokens.EXPORT_WORDS)
 
 
 def _analysis(node_class: type[ast.Analysis], subject: str) -> Callable[..., ast.Analysis]:

@@ -45,7 +45,7 @@ __all__ = [
     "CLAUSE_KEYWORDS",
     "MAKE_STRATEGIES",
     "CENTRALITY_MEASURES",
-    "EXPORT_FORMATS",
+    "EXPORT_WORDS",
     "LABEL_KINDS",
     "UNIT_FIELDS",
     "LABEL_FIELDS",
@@ -118,6 +118,9 @@ CLAUSE_KEYWORDS = (
 MAKE_STRATEGIES = ("paper", "optimal")
 """Retrieval strategies of ``MAKE ... USING`` (of :data:`foonql.algorithms.STRATEGIES`)."""
 
+EXPORT_WORDS = tuple(fmt for fmt in EXPORT_FORMATS if fmt.isalpha())
+"""The export formats ``EXPORT`` names (those written as one word; ``foon-json`` is the CLI's)."""
+
 LABEL_KINDS = FREQUENCY_KINDS
 """What ``SHOW`` and ``FREQUENCY OF`` list besides units."""
 
@@ -142,7 +145,7 @@ MEASURES = ("steps", "count", "cost")
 COMPARISONS = ("=", "!=", "<", "<=", ">", ">=")
 """The comparison operators of ``ASSERT``."""
 
-_VALUE_WORDS = (MAKE_STRATEGIES + CENTRALITY_MEASURES + EXPORT_FORMATS + LABEL_KINDS + UNIT_FIELDS
+_VALUE_WORDS = (MAKE_STRATEGIES + CENTRALITY_MEASURES + EXPORT_WORDS + LABEL_KINDS + UNIT_FIELDS
                 + LABEL_FIELDS + SIDES + MEASURES + LOGIC_WORDS + MATCH_OPERATORS[1:])
 
 KEYWORDS = frozenset(STATEMENT_KEYWORDS + CLAUSE_KEYWORDS + tuple(w.upper() for w in _VALUE_WORDS))
