@@ -62,7 +62,7 @@ def test_a_layer_imports_only_the_layers_under_it(path):
 
 # The stages of the query language, in order: each imports only those before it (and the
 # statements' declarations sit between the shared pieces and compile/execute).
-QUERY_STAGES = ("tokens", "ast", "grammar", "parse", "render", "resolve", "results", "views", "context",
+QUERY_STAGES = ("tokens", "ast", "notation", "grammar", "parse", "render", "resolve", "results", "views", "context",
                 "statements", "compile", "execute", "session")
 
 

@@ -16,7 +16,7 @@ import re
 import pyparsing as pp
 
 from foonql.errors import QuerySyntaxError, Span
-from foonql.query import ast, grammar
+from foonql.query import ast, grammar, notation
 from foonql.query.tokens import Token, blank_comments, statement_spans, tokenize
 
 __all__ = ["parse_query", "parse_object", "parse_states"]
@@ -57,7 +57,7 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
     blanked = blank_comments(text)
     statements = []
     failure = None
-    with grammar.source_name(source, text):
+    with notation.source_name(source, text):
         for start, end in statement_spans(blanked):
             first = _FIRST_WORD.match(blanked, start)
             rule = grammar.STATEMENT_RULES.get(first["word"].upper()) if first["word"] else None
@@ -65,7 +65,7 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
                 failure = (first.start("word"), _EXPECTED + grammar.STATEMENT)
                 break
             try:
-                with grammar.offset(start):  # a rule ends at its `;`, which ends the part
+                with notation.offset(start):  # a rule ends at its `;`, which ends the part
                     statements.extend(rule.parse_string(blanked[start:end]))
             except pp.ParseBaseException as error:
                 failure = (start + error.loc, error.msg)
@@ -80,7 +80,7 @@ _FIRST_WORD = re.compile(r"\s*(?P<word>[A-Za-z]*)")
 
 def _parse_one(element: pp.ParserElement, text: str, source: str) -> list:
     blanked = blank_comments(text)
-    with grammar.source_name(source, text):
+    with notation.source_name(source, text):
         try:
             return list(element.parse_string(blanked, parse_all=True))
         except pp.ParseBaseException as error:
@@ -94,7 +94,7 @@ def parse_object(text: str, source: str = "<string>") -> ast.ObjectLiteral:
     >>> parse_object('"saran wrap" (over tray)').states[0].label
     'over tray'
     """
-    return _parse_one(grammar.object_literal, text, source)[0]
+    return _parse_one(notation.object_literal, text, source)[0]
 
 
 def parse_states(text: str, source: str = "<string>") -> tuple[ast.StateLiteral, ...]:
@@ -103,7 +103,7 @@ def parse_states(text: str, source: str = "<string>") -> tuple[ast.StateLiteral,
     >>> [state.related for state in parse_states("sliced, on [cutting board]")]
     [None, 'cutting board']
     """
-    return tuple(node for node in _parse_one(grammar.state_list, text, source) if isinstance(node, ast.Node))
+    return tuple(node for node in _parse_one(notation.state_list, text, source) if isinstance(node, ast.Node))
 
 
 # --- turning a failure into a message -------------------------------------------------

@@ -12,7 +12,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from foonql.errors import Span
-from foonql.query import ast, grammar, parse_query, quote_string
+from foonql.query import ast, grammar, notation, parse_query, quote_string
 
 HERE = Span(0, 0, 1, 1)  # spans take no part in equality
 
@@ -308,9 +308,9 @@ def spans(node: ast.Node) -> list[tuple[type, Span]]:
 @settings(max_examples=150, deadline=None)
 @given(object_text())
 def test_fast_object_literals_equal_the_rules(text):
-    assert grammar._fast_object.matches(text, parse_all=True)
-    fast = grammar.object_literal.parse_string(text, parse_all=True)[0]
-    by_rules = grammar._object_by_rules.parse_string(text, parse_all=True)[0]
+    assert notation._fast_object.matches(text, parse_all=True)
+    fast = notation.object_literal.parse_string(text, parse_all=True)[0]
+    by_rules = notation._object_by_rules.parse_string(text, parse_all=True)[0]
     assert fast == by_rules
     assert spans(fast) == spans(by_rules)
 
@@ -319,9 +319,9 @@ def test_fast_object_literals_equal_the_rules(text):
 @given(st.lists(object_text(), max_size=4), SPACE)
 def test_fast_kitchen_sets_equal_the_rules(items, space):
     text = "{" + space + ("," + space).join(items) + space + "}"
-    assert grammar._fast_kitchen_set.matches(text, parse_all=True)
-    fast = grammar.kitchen_set.parse_string(text, parse_all=True)[0]
-    by_rules = grammar._kitchen_set_by_rules.parse_string(text, parse_all=True)[0]
+    assert notation._fast_kitchen_set.matches(text, parse_all=True)
+    fast = notation.kitchen_set.parse_string(text, parse_all=True)[0]
+    by_rules = notation._kitchen_set_by_rules.parse_string(text, parse_all=True)[0]
     assert fast == by_rules
     assert spans(fast) == spans(by_rules)
 
