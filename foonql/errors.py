@@ -56,13 +56,28 @@ class Span:
         return f"{self.source}:{self.line}:{self.col}"
 
 
+_SNIPPET_WIDTH = 100
+
+
 def render_snippet(text: str, span: Span) -> str:
-    """Return the line of ``text`` that ``span`` starts on, with a caret under its column."""
-    lines = text.splitlines() or [""]
+    """Return the line of ``text`` that ``span`` starts on, with a caret under its column.
+
+    Lines are split at ``\\n`` only, as :meth:`Span.at` counts them (a form
+    feed or U+2028 inside a line stays in it); a line longer than 100
+    characters is shown as the 100 around the column, cut ends marked ``...``.
+    """
+    lines = text.split("\n")
     line = lines[min(span.line, len(lines)) - 1].rstrip("\r")
     width = max(1, min(span.end, len(text)) - span.start) if span.end > span.start else 1
-    width = min(width, max(1, len(line) - span.col + 1))
-    pad = "".join(char if char == "\t" else " " for char in line[: span.col - 1])
+    col = span.col
+    if len(line) > _SNIPPET_WIDTH:
+        first = max(0, min(col - 1 - _SNIPPET_WIDTH // 2, len(line) - _SNIPPET_WIDTH))
+        head, tail = ("..." if first else ""), ("..." if first + _SNIPPET_WIDTH < len(line) else "")
+        line = head + line[first:first + _SNIPPET_WIDTH] + tail
+        col = col - first + len(head)
+    width = min(width, max(1, len(line) - col + 1))
+    pad = "".join(char if char == "\t" else " " for char in line[: col - 1])
+    line = "".join(char if char.isprintable() or char == "\t" else " " for char in line)
     return f"  {line}\n  {pad}{'^' * width}"
 
 

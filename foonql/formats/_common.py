@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
+import json
 import os
 import re
 from collections.abc import Iterable
 from pathlib import Path
 
-from foonql.errors import FoonFormatError
+from foonql.errors import FoonFormatError, Span
 from foonql.model import FoonNetwork, FunctionalUnit, Subgraph
 
-__all__ = ["FoonLike", "read_text", "units_of", "unusual_times", "parse_time_group", "NO_OUTPUTS", "NO_MOTION",
+__all__ = ["FoonLike", "read_text", "decode_bytes", "decode_json_text", "MAX_JSON_NESTING", "units_of", "unusual_times", "parse_time_group", "NO_OUTPUTS", "NO_MOTION",
            "EXECUTORS"]
 
 FoonLike = Subgraph | FoonNetwork | FunctionalUnit | Iterable[FunctionalUnit]
@@ -23,14 +24,70 @@ _TIME = re.compile(r"\d+:\d\d(:\d\d)?|assumed", re.IGNORECASE)
 
 def read_text(path: str | os.PathLike) -> str:
     """Return the text of the file at ``path`` (UTF-8, an optional BOM, any line ends)."""
+    with open(path, "rb") as file:
+        return decode_bytes(file.read(), Path(path).name)
+
+
+def decode_bytes(data: bytes, source: str) -> str:
+    """``data`` as UTF-8 text (a BOM dropped); bytes that are not UTF-8 named by their offset."""
     try:
-        with open(path, encoding="utf-8-sig") as file:
-            return file.read()
+        return data.decode("utf-8-sig")
     except UnicodeDecodeError as error:
-        raise FoonFormatError(
-            f"{Path(path).name}: expected UTF-8 text, found byte 0x{error.object[error.start]:02x} "
-            f"at offset {error.start}"
-        ) from None
+        offset = error.start + (3 if data.startswith(b"\xef\xbb\xbf") else 0)
+        raise FoonFormatError(f"{source}: expected UTF-8 text, found byte 0x{data[offset]:02x} "
+                              f"at offset {offset}") from None
+
+
+MAX_JSON_NESTING = 64
+"""How deep arrays and objects may nest in a JSON file (FOON JSON needs 6 levels)."""
+
+_JSON_NESTING = re.compile(r'"(?:[^"\\]|\\.)*"?|[\[{]|[\]}]')
+_LONG_NUMBER = re.compile(r"-?\d{4000,}")
+_LONE_SURROGATE = re.compile(r"[\ud800-\udfff]")
+
+
+def decode_json_text(text: str, source: str) -> object:
+    """The JSON value of ``text``, or a :class:`FoonFormatError` at the place where it is not
+    JSON foonql can hold: bad syntax, nesting deeper than :data:`MAX_JSON_NESTING`, a number
+    of thousands of digits, a ``\\u`` escape of half a surrogate pair (no UTF-8 for it)."""
+    def error(message: str, offset: int) -> FoonFormatError:
+        return FoonFormatError(message, Span.at(text, offset, offset + 1, source), text)
+
+    depth = 0
+    for match in _JSON_NESTING.finditer(text):
+        mark = match.group()
+        if mark in "[{":
+            depth += 1
+            if depth > MAX_JSON_NESTING:
+                raise error(f"JSON nested more than {MAX_JSON_NESTING} levels deep", match.start())
+        elif mark in "]}":
+            depth -= 1
+    if (number := _LONG_NUMBER.search(text)) is not None:
+        raise error(f"a number of {len(number.group().lstrip('-'))} digits", number.start())
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as bad:
+        raise error(f"invalid JSON: {bad.msg}", bad.pos) from None
+    if _LONE_SURROGATE.search(_strings(document)):
+        escape = re.search(r"\\u[dD][89a-fA-F][0-9a-fA-F]{2}", text)
+        raise error("a \\u escape of half a surrogate pair (no character; write the character itself)",
+                    escape.start() if escape else 0)
+    return document
+
+
+def _strings(document: object) -> str:
+    """Every string (keys too) of a decoded JSON document, joined; iterative, any depth."""
+    found, stack = [], [document]
+    while stack:
+        value = stack.pop()
+        if isinstance(value, str):
+            found.append(value)
+        elif isinstance(value, dict):
+            found.extend(value)
+            stack.extend(value.values())
+        elif isinstance(value, list):
+            stack.extend(value)
+    return "\x00".join(found)
 
 
 def units_of(foon: FoonLike) -> Iterable[FunctionalUnit]:

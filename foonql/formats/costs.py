@@ -13,8 +13,7 @@ import os
 from pathlib import Path
 
 from foonql.errors import FoonFormatError, Span
-from foonql.formats._common import read_text
-from foonql.formats.kitchen import json_document
+from foonql.formats._common import decode_json_text, read_text
 
 __all__ = ["parse_cost_table", "read_cost_table"]
 
@@ -27,7 +26,7 @@ def parse_cost_table(text: str, source: str = "<string>") -> dict[str, object]:
     FoonFormatError
         When the text is not JSON, or not a JSON object.
     """
-    table = json_document(text, source)
+    table = decode_json_text(text, source)
     if not isinstance(table, dict):
         raise FoonFormatError("a cost file holds a JSON object of motion type -> cost",
                               Span.at(text, 0, 1, source), text)

@@ -19,7 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from foonql.errors import FoonFormatError, Span
-from foonql.formats._common import EXECUTORS, NO_OUTPUTS, FoonLike, read_text, units_of, unusual_times
+from foonql.formats._common import (EXECUTORS, NO_OUTPUTS, FoonLike, decode_bytes, decode_json_text, read_text, units_of,
+                                    unusual_times)
 from foonql.model import FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State, Subgraph
 
 __all__ = [
@@ -192,15 +193,11 @@ def _tuple(kind: type | tuple[type, ...]) -> tuple[type, ...]:
 
 
 def decode_json(text_or_obj: str | bytes | Any, source: str) -> Any:
-    """The decoded JSON of a text (or an already decoded object); bad JSON raises naming line and column."""
+    """The decoded JSON of a text, bytes (or an already decoded object); bad JSON raises naming line and column."""
     if not isinstance(text_or_obj, (str, bytes, bytearray)):
         return text_or_obj
-    text = text_or_obj if isinstance(text_or_obj, str) else bytes(text_or_obj).decode("utf-8-sig")
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as error:
-        span = Span.at(text, error.pos, error.pos + 1, source)
-        raise FoonFormatError(f"invalid JSON: {error.msg}", span, text) from None
+    text = text_or_obj if isinstance(text_or_obj, str) else decode_bytes(bytes(text_or_obj), source)
+    return decode_json_text(text, source)
 
 
 def parse_foon_json(text_or_obj: str | bytes | dict, source: str = "<string>") -> Subgraph:

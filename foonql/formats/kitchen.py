@@ -12,27 +12,17 @@ not). A ``.json`` file holds a list of objects in the FOON JSON notation
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from foonql.errors import FoonFormatError, Span
-from foonql.formats._common import read_text
+from foonql.formats._common import decode_json_text, read_text
 from foonql.formats.foon_json import parse_foon_json
 from foonql.formats.foon_txt import generate_foon, parse_foon
 from foonql.model import FunctionalUnit, MotionNode, ObjectNode, ObjectRef
 
-__all__ = ["parse_kitchen", "read_kitchen", "generate_kitchen", "write_kitchen", "json_document"]
-
-
-def json_document(text: str, source: str) -> object:
-    """The JSON value of ``text``; a :class:`FoonFormatError` at the place it is not JSON."""
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as error:
-        raise FoonFormatError(f"invalid JSON: {error.msg}",
-                              Span.at(text, error.pos, error.pos + 1, source), text) from None
+__all__ = ["parse_kitchen", "read_kitchen", "generate_kitchen", "write_kitchen"]
 
 
 def parse_kitchen(text: str, source: str = "<string>", *, is_json: bool = False) -> frozenset[ObjectNode]:
@@ -44,7 +34,7 @@ def parse_kitchen(text: str, source: str = "<string>", *, is_json: bool = False)
         Naming ``source``, the line and column (text) or the JSON path of the bad value.
     """
     if is_json:
-        document = json_document(text, source)
+        document = decode_json_text(text, source)
         objects = document.get("objects") if isinstance(document, dict) else document
         unit = {"inputs": objects, "motion": {"type": "kitchen"}, "outputs": []}
         units = parse_foon_json({"format": "foon", "version": 1, "units": [unit]}, source).units

@@ -19,7 +19,14 @@ from foonql.errors import QuerySyntaxError, Span
 from foonql.query import ast, grammar, notation
 from foonql.query.tokens import Token, blank_comments, statement_spans, tokenize
 
-__all__ = ["parse_query", "parse_object", "parse_states"]
+__all__ = ["MAX_NESTING", "parse_query", "parse_object", "parse_states"]
+
+MAX_NESTING = 24
+"""How deep brackets and ``NOT`` chains may nest in one statement (real scripts stay under 6).
+
+The grammar is recursive; the limit turns what would exhaust Python's stack
+into a syntax error at the bracket or ``NOT`` that goes one level too deep.
+"""
 
 
 def parse_query(text: str, source: str = "<string>") -> ast.Script:
@@ -55,6 +62,7 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
            ^
     """
     blanked = blank_comments(text)
+    _check_nesting(text, blanked, source)
     statements = []
     failure = None
     with notation.source_name(source, text):
@@ -70,6 +78,9 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
             except pp.ParseBaseException as error:
                 failure = (start + error.loc, error.msg)
                 break
+            except RecursionError:  # only when called with most of the stack already used
+                failure = (start, _TOO_DEEP)
+                break
     if failure is None:
         return ast.Script(tuple(statements), text=text, span=Span.at(text, 0, len(text), source))
     raise _syntax_error(text, source, *failure)
@@ -78,13 +89,45 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
 _FIRST_WORD = re.compile(r"\s*(?P<word>[A-Za-z]*)")
 
 
+_TOO_DEEP = f"nested more than {MAX_NESTING} levels deep (brackets and NOTs); split the statement"
+
+
+def _check_nesting(text: str, blanked: str, source: str) -> None:
+    """Refuse text nested deeper than :data:`MAX_NESTING` before the recursive grammar sees it.
+
+    A level is an open bracket, or a ``NOT`` whose operand has not begun yet
+    (``NOT NOT x`` is two levels, ``NOT a AND NOT b`` one).
+    """
+    levels = [0]  # per open bracket: the NOTs still waiting for their operand
+    for token in tokenize(blanked, comments=False):
+        if token.text in _OPENERS:
+            levels.append(0)
+        elif token.text == ";":
+            levels = [0]
+            continue
+        elif token.text in _CLOSERS:
+            if len(levels) > 1:
+                levels.pop()
+            continue
+        elif token.kind == "word" and token.text.upper() == "NOT":
+            levels[-1] += 1
+        else:
+            levels[-1] = 0
+            continue
+        if len(levels) - 1 + sum(levels) > MAX_NESTING:
+            raise QuerySyntaxError(_TOO_DEEP, Span.at(text, token.start, token.end, source), text)
+
+
 def _parse_one(element: pp.ParserElement, text: str, source: str) -> list:
     blanked = blank_comments(text)
+    _check_nesting(text, blanked, source)
     with notation.source_name(source, text):
         try:
             return list(element.parse_string(blanked, parse_all=True))
         except pp.ParseBaseException as error:
             failure = (error.loc, error.msg)
+        except RecursionError:
+            failure = (0, _TOO_DEEP)
     raise _syntax_error(text, source, *failure)
 
 

@@ -14,7 +14,6 @@ an answer), and so is an object of ``HAS`` whose label no node has.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeAlias
@@ -22,6 +21,7 @@ from typing import TypeAlias
 from foonql.model import FunctionalUnit, normalize_label
 from foonql.query import ast
 from foonql.query.context import QueryContext, Runtime, did_you_mean
+from foonql.query.like import like_matcher
 from foonql.query.render import step_command, unit_json
 from foonql.query.resolve import matches, object_node
 from foonql.query.results import StatementResult
@@ -102,9 +102,7 @@ def _matcher(operator: str, value: str) -> Callable[[str], bool]:
     if operator == "=":
         wanted = normalize_label(value)
         return lambda text: normalize_label(text) == wanted
-    pattern = "".join(".*" if char == "%" else "." if char == "_" else re.escape(char) for char in value)
-    compiled = re.compile(pattern, re.IGNORECASE | re.DOTALL)
-    return lambda text: compiled.fullmatch(text) is not None
+    return like_matcher(value)
 
 
 def _known(field: str, ctx: QueryContext) -> frozenset[str]:
