@@ -29,7 +29,7 @@ _LAYERS = {
     "foonql.model": ("ObjectNode", "State", "MotionNode", "ObjectRef", "FunctionalUnit", "FoonNetwork",
                      "Subgraph", "TaskTree", "normalize_label"),
     "foonql.formats": ("read_foon", "write_foon", "generate_foon", "validate_foon", "check_foon",
-                       "iter_foon_files", "read_subgraph", "read_kitchen", "read_cost_table"),
+                       "iter_foon_files", "read_subgraph", "read_kitchen", "read_cost_table", "read_text"),
     "foonql.rdf": ("KnowledgeBase", "MergeReport"),
     "foonql.rdf.validate": ("validate_kb",),
     "foonql.kb": ("open_kb", "default_kb", "load", "stats", "export", "export_text", "dataset_dir",

@@ -17,7 +17,7 @@ if TYPE_CHECKING:
     from foonql import StatementResult
     from foonql import Session
 
-__all__ = ["register", "run_run", "read_script", "open_session", "print_results"]
+__all__ = ["register", "run_run", "read_script", "open_session", "print_results", "add_sandbox_options"]
 
 FORMATS = ("text", "json")
 
@@ -35,7 +35,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_format_option(parser)
     parser.add_argument("--writable", action="store_true",
                         help="allow SPARQL updates (INSERT, DELETE, ...), refused otherwise")
+    add_sandbox_options(parser)
     parser.set_defaults(func=run_run)
+
+
+def add_sandbox_options(parser: argparse.ArgumentParser) -> None:
+    """Add ``--allow-paths`` and ``--allow-service``, what a script may reach beyond its folders."""
+    parser.add_argument("--allow-paths", action="store_true",
+                        help="let the script read and write paths outside its folder and the current "
+                             "folder (refused otherwise)")
+    parser.add_argument("--allow-service", action="store_true",
+                        help="let SPARQL text call SERVICE, which sends requests to other servers "
+                             "(refused otherwise)")
 
 
 def add_format_option(parser: argparse.ArgumentParser) -> None:
@@ -48,9 +59,11 @@ def read_script(name: str) -> tuple[str, str, Path]:
     """The text of a script, its source name for errors and the folder its paths start from."""
     if name == "-":
         return sys.stdin.read(), "<stdin>", Path.cwd()
+    from foonql import read_text
+
     path = Path(name)
     try:
-        return path.read_text(encoding="utf-8"), str(path), path.parent
+        return read_text(path), str(path), path.parent
     except OSError as error:
         raise FoonValueError(f"cannot read the script {name}: {error.strerror}") from None
 
@@ -60,7 +73,8 @@ def open_session(args: argparse.Namespace, base_dir: Path, **options) -> Session
     from foonql import Session
 
     kb = None if args.kb is None else open_kb_from_args(args)  # None: the embedded recipes, which say so
-    return Session(kb, getattr(args, "writable", False), base_dir, **options)
+    return Session(kb, getattr(args, "writable", False), base_dir, allow_paths=args.allow_paths,
+                   allow_service=args.allow_service, **options)
 
 
 def print_results(results: Iterable[StatementResult], fmt: str) -> list[StatementResult]:

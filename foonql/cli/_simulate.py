@@ -7,7 +7,7 @@ import sys
 
 from foonql.cli._load import add_kb_option
 from foonql.cli._paths import output_file, output_folder
-from foonql.cli._run import add_format_option, open_session, print_results, read_script
+from foonql.cli._run import add_format_option, add_sandbox_options, open_session, print_results, read_script
 
 __all__ = ["register", "run_simulate"]
 
@@ -28,6 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="write the simulation report (every SIMULATE statement's run) here")
     parser.add_argument("--frames", type=output_folder, default=None, metavar="DIR",
                         help="write camera frames of each SIMULATE without FRAMES to DIR/line-<n>/")
+    add_sandbox_options(parser)
     parser.set_defaults(func=run_simulate)
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from foonql.cli._load import add_kb_option, open_kb_from_args
-from foonql.cli._run import read_script
+from foonql.cli._run import add_sandbox_options, read_script
 from foonql.errors import FoonqlError, FoonValueError
 
 if TYPE_CHECKING:
@@ -37,6 +37,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="let the scripts change the --kb store (LOAD, SPARQL updates)")
     parser.add_argument("--output", metavar="DIR", default=None,
                         help="keep the files the scripts write, under DIR/<script name>/")
+    add_sandbox_options(parser)
     parser.set_defaults(func=run_test)
 
 
@@ -67,13 +68,14 @@ class FileOutcome:
 
 
 def check_file(path: Path, kb: KnowledgeBase | None = None, output_dir: Path | None = None,
-               writable: bool = False) -> FileOutcome:
+               writable: bool = False, **sandbox: bool) -> FileOutcome:
     """Run one script to its end (or its first error), counting its assertions.
 
     ``kb`` None gives the script a fresh knowledge base of the embedded recipes;
     a persistent ``kb`` is not changed unless ``writable``. The files the
     script writes go under ``output_dir`` (by default a temporary folder,
-    removed afterwards).
+    removed afterwards). ``sandbox`` holds ``allow_paths`` and ``allow_service``
+    (see :class:`~foonql.Session`).
     """
     from foonql import Session
 
@@ -82,7 +84,7 @@ def check_file(path: Path, kb: KnowledgeBase | None = None, output_dir: Path | N
         written = Path(scratch) if output_dir is None else output_dir
         try:
             text, source, base_dir = read_script(str(path))
-            session = Session(kb, writable, base_dir, guard_store=True, output_dir=written)
+            session = Session(kb, writable, base_dir, guard_store=True, output_dir=written, **sandbox)
             _count(session.iter_run(text, source), outcome)
         except FoonqlError as error:
             outcome.error = str(error)
@@ -117,7 +119,8 @@ def _run_files(files: list[Path], shared: KnowledgeBase | None, args: argparse.N
     passed = failed = 0
     for path in files:
         output_dir = None if args.output is None else Path(args.output) / path.stem
-        outcome = check_file(path, shared, output_dir, args.writable)
+        outcome = check_file(path, shared, output_dir, args.writable, allow_paths=args.allow_paths,
+                             allow_service=args.allow_service)
         status = "ok" if not outcome.failed else "FAILED"
         print(f"{path}: {status} ({outcome.passed} passed, {outcome.failed} failed)")
         for failure in outcome.failures:

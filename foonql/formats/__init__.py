@@ -9,6 +9,7 @@ cost files (motion type -> cost) have their readers too; :func:`read_subgraph` a
 
 from foonql.formats.costs import parse_cost_table, read_cost_table
 from foonql.formats.kitchen import generate_kitchen, parse_kitchen, read_kitchen, write_kitchen
+from foonql.formats._common import read_text
 from foonql.formats._files import FOON_SUFFIXES, check_foon, iter_foon_files, read_subgraph
 from foonql.formats.fga_json import (
     generate_fga_json,
@@ -55,6 +56,7 @@ __all__ = [
     "read_fga_json",
     "read_ttg_json",
     "read_subgraph",
+    "read_text",
     "validate_fga_json",
     "validate_foon",
     "validate_foon_json",

@@ -67,6 +67,9 @@ def decode_json_text(text: str, source: str) -> object:
     try:
         document = json.loads(text)
     except json.JSONDecodeError as bad:
+        if bad.pos == len(text) - len(text.lstrip()):  # not JSON from its start: any file; quote none of it
+            raise FoonFormatError(f"not JSON: {bad.msg.lower()} (its text is not quoted)",
+                                  Span.at(text, bad.pos, bad.pos + 1, source)) from None
         raise error(f"invalid JSON: {bad.msg}", bad.pos) from None
     if _LONE_SURROGATE.search(_strings(document)):
         escape = re.search(r"\\u[dD][89a-fA-F][0-9a-fA-F]{2}", text)

@@ -17,6 +17,7 @@ References
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -33,9 +34,13 @@ from foonql.formats._common import (
 )
 from foonql.model import FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State, Subgraph
 
-__all__ = ["parse_foon", "read_foon", "generate_foon", "write_foon", "validate_foon"]
+__all__ = ["parse_foon", "read_foon", "generate_foon", "write_foon", "validate_foon", "NOT_FOON"]
+
+NOT_FOON = ("not a FOON text: this line is neither a comment nor a FOON line (O, S, M, //), and no FOON "
+            "line comes before it (its text is not quoted)")
 
 _GOAL_MARK = "!"
+_FOON_LINE = re.compile(r"[OSM](?:-?\d|\S*\t|$)")  # the shape of a FOON line, before its fields are read
 
 
 def _as_text(lines: str | Iterable[str]) -> str:
@@ -89,13 +94,26 @@ class _Parser:
         self._skipping = False
         self._lineno = 0
         self._indent = 0
+        self._line_starts: list[int] | None = None  # offsets of the lines, made at the first error
+        self._seen_foon = False  # whether a FOON line (O, S, M, //) has been read without error
 
     # -- errors ------------------------------------------------------------
 
     def _error(self, col0: int, width: int, message: str) -> FoonFormatError:
-        """The error at 0-based column ``col0`` of the current line."""
-        offset = sum(len(line) + 1 for line in self._lines[: self._lineno - 1]) + col0
+        """The error at 0-based column ``col0`` of the current line.
+
+        Before any FOON line has been read the text may be any file (a
+        ``KITCHEN FROM`` path, a mistyped name): the error then says so and
+        quotes nothing of it.
+        """
+        if self._line_starts is None:
+            self._line_starts = [0]
+            for line in self._lines:
+                self._line_starts.append(self._line_starts[-1] + len(line) + 1)
+        offset = self._line_starts[self._lineno - 1] + col0
         span = Span.at(self.text, offset, offset + max(width, 1), self.source)
+        if not self._seen_foon:
+            return FoonFormatError(NOT_FOON, span)
         return FoonFormatError(message, span, self.text)
 
     def _fail(self, fields: list[str], index: int, message: str) -> FoonFormatError:
@@ -126,6 +144,8 @@ class _Parser:
                 if not self.recover:
                     raise
                 self.errors.append(error)
+                if error.message == NOT_FOON:
+                    break
                 self._skipping = True
                 self._unit = _UnitBuilder()
         return Subgraph(
@@ -150,14 +170,17 @@ class _Parser:
                 self._unit = _UnitBuilder()
             else:
                 self._end_unit(line)
+            self._seen_foon = True
         elif self._skipping:
             return
-        elif tag == "O":
-            self._object(line)
-        elif tag == "S":
-            self._state(line)
-        elif tag == "M":
-            self._motion(line.split("\t"))
+        elif tag in "OSM" and (self._seen_foon or _FOON_LINE.match(line)):
+            self._seen_foon = True
+            if tag == "O":
+                self._object(line)
+            elif tag == "S":
+                self._state(line)
+            else:
+                self._motion(line.split("\t"))
         else:
             fields = line.split("\t")
             raise self._fail(fields, 0,

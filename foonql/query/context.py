@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from foonql.errors import CompileError
+from foonql.formats import FOON_SUFFIXES
 from foonql.query import ast
 
 if TYPE_CHECKING:  # annotations only: the views read the store, which compiling never does itself
@@ -85,6 +86,12 @@ class QueryContext:
     guarded : bool
         Whether the knowledge base outlives the session (a folder or an endpoint) and the
         session must leave it as it is unless writable (``foonql test``).
+    allow_service : bool
+        Whether ``SPARQL`` text may call ``SERVICE`` (the store would send requests to any URL).
+    roots : tuple of Path, or None
+        The folders paths must resolve into (symbolic links followed); None for anywhere.
+    inputs : frozenset of Path
+        The files and folders the session has read (its script among them): no output overwrites them.
     """
 
     text: str
@@ -96,6 +103,9 @@ class QueryContext:
     frames_dir: Path | None = None
     writable: bool = False
     guarded: bool = False
+    allow_service: bool = False
+    roots: tuple[Path, ...] | None = None
+    inputs: frozenset[Path] = frozenset()
 
     def error(self, message: str, node: ast.Node) -> CompileError:
         """A :class:`CompileError` at ``node``'s span of the script."""
@@ -105,17 +115,33 @@ class QueryContext:
         """What the script wrote for ``node``, on one line."""
         return " ".join(self.text[node.span.start:node.span.end].split())
 
-    def input_path(self, written: str) -> Path:
-        """A path the statement reads, relative to :attr:`base_dir`."""
+    def input_path(self, written: str, node: ast.Node) -> Path:
+        """A path the statement at ``node`` reads, relative to :attr:`base_dir`, inside :attr:`roots`."""
         path = Path(written)
-        return path if path.is_absolute() else self.base_dir / path
+        return self._confined(path if path.is_absolute() else self.base_dir / path, written, node)
 
-    def output_path(self, written: str | None) -> Path | None:
-        """A path the statement writes, relative to :attr:`output_dir` (None stays None)."""
+    def output_path(self, written: str | None, node: ast.Node) -> Path | None:
+        """A path the statement at ``node`` writes, relative to :attr:`output_dir` (None stays None);
+        inside :attr:`roots`, and never the script or a file the session has read."""
         if written is None:
             return None
         path = Path(written)
-        return path if path.is_absolute() else self.output_dir / path
+        path = self._confined(path if path.is_absolute() else self.output_dir / path, written, node)
+        resolved = path.resolve()
+        for read in self.inputs:
+            if resolved == read or (resolved.parent == read and resolved.suffix.lower() in FOON_SUFFIXES):
+                what = "the script" if resolved.suffix.lower() == ".fql" else "a file this session has read"
+                raise self.error(f"`{written}` is {what}; it is not overwritten (write to another file)", node)
+        return path
+
+    def _confined(self, path: Path, written: str, node: ast.Node) -> Path:
+        if self.roots is None:
+            return path
+        resolved = path.resolve()
+        if not any(resolved.is_relative_to(root) for root in self.roots):
+            raise self.error(f"`{written}` is outside the script's folder and the current folder "
+                             "(run with `--allow-paths` to reach it)", node)
+        return path
 
     def unknown_name(self, what: str, ref: ast.KitchenRef | ast.CostRef, known: list[str]) -> CompileError:
         """The error of a name that ``known`` (the names defined) does not hold."""
@@ -132,8 +158,10 @@ class Runtime:
     views : StoreViews
         The cache of views of ``kb``.
     motions : MotionLibrary
-    writable, guarded, base_dir, output_dir, frames_dir
+    writable, guarded, base_dir, output_dir, frames_dir, allow_service
         As in :class:`QueryContext`.
+    allow_paths : bool
+        Let paths reach outside ``base_dir``, ``output_dir`` and the current folder.
     sim_progress : callable, optional
         Called after each simulated step as ``(number, total, StepResult)``.
     """
@@ -142,7 +170,7 @@ class Runtime:
                  writable: bool = False, guarded: bool = False, base_dir: str | os.PathLike = ".",
                  output_dir: str | os.PathLike | None = None, frames_dir: str | os.PathLike | None = None,
                  sim_progress: Callable[[int, int, object], None] | None = None,
-                 embedded: bool = False):
+                 embedded: bool = False, allow_service: bool = False, allow_paths: bool = True):
         self.kb = kb
         self.views = views
         self.motions = motions
@@ -156,11 +184,21 @@ class Runtime:
         self.embedded = embedded
         """Whether ``kb`` holds the embedded recipes (a LOAD into them says so once)."""
         self.notes_given: set[str] = set()
+        self.allow_service = allow_service
+        self.roots = None if allow_paths else tuple(
+            dict.fromkeys(folder.resolve() for folder in (self.base_dir, self.output_dir, Path.cwd())))
+        self.inputs: set[Path] = set()
+        """What the session has read (resolved): its script, LOAD paths, kitchen and cost files."""
 
     def context(self, text: str) -> QueryContext:
         """The :class:`QueryContext` of the next statement of ``text``."""
         return QueryContext(text, self.bindings, self.views, self.motions, self.base_dir, self.output_dir,
-                            self.frames_dir, self.writable, self.guarded)
+                            self.frames_dir, self.writable, self.guarded, self.allow_service, self.roots,
+                            frozenset(self.inputs))
+
+    def read_from(self, *paths: Path) -> None:
+        """Note that the session reads ``paths``, which its outputs then never overwrite."""
+        self.inputs.update(path.resolve() for path in paths)
 
     @staticmethod
     def output(path: Path) -> str:

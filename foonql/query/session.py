@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Iterator
+from pathlib import Path
 
 from foonql.kb import default_kb
 from foonql.motion import default_library
@@ -60,19 +61,30 @@ class Session:
     sim_progress : callable, optional
         Called after each step a ``SIMULATE`` runs, as ``(number, total,
         StepResult)`` (default: a line on standard error when it is a terminal).
+    allow_service : bool
+        Let ``SPARQL`` text call ``SERVICE`` (refused otherwise: the store would
+        send requests to whatever URL a script names).
+    allow_paths : bool
+        Let the paths a script reads and writes resolve anywhere; when False
+        (``foonql run`` and ``foonql test`` without ``--allow-paths``) they must
+        resolve inside ``base_dir``, ``output_dir`` or the current folder.
+
+    Whatever these say, no output overwrites the script (the source of
+    :meth:`iter_run`, when it names a file) or a file the session has read.
     """
 
     def __init__(self, kb: KnowledgeBase | None = None, writable: bool = False,
                  base_dir: str | os.PathLike = ".", *, guard_store: bool = False,
                  output_dir: str | os.PathLike | None = None,
                  frames_dir: str | os.PathLike | None = None,
-                 sim_progress: Callable[[int, int, object], None] | None = None):
+                 sim_progress: Callable[[int, int, object], None] | None = None,
+                 allow_service: bool = False, allow_paths: bool = True):
         embedded = kb is None
         self.kb = default_kb() if kb is None else kb
         self.runtime = Runtime(self.kb, StoreViews(self.kb), default_library(), writable=writable,
                                guarded=guard_store and self.kb.location != "memory", base_dir=base_dir,
                                output_dir=output_dir, frames_dir=frames_dir, sim_progress=sim_progress,
-                               embedded=embedded)
+                               embedded=embedded, allow_service=allow_service, allow_paths=allow_paths)
 
     @property
     def writable(self) -> bool:
@@ -104,6 +116,8 @@ class Session:
         """
         script = parse_query(text, source)
         runtime = self.runtime
+        if os.path.isfile(source):
+            runtime.read_from(Path(source))
         session_progress = runtime.sim_progress
         if sim_progress is not None:
             runtime.sim_progress = sim_progress

@@ -188,6 +188,9 @@ _COMMENTS_AND_STRINGS = re.compile(rf"{RAW_STRING}|{CLOSED_STRING}|--[^\n]*")
 def blank_comments(text: str) -> str:
     """``text`` with each comment replaced by as many spaces: same offsets, same lines.
 
+    A byte-order mark that starts the text (a script saved by some editors)
+    becomes a space too.
+
     The grammar parses the blanked text rather than skipping comments with
     pyparsing's ``ignore()``, which tries the comment before every token and
     made parsing three times slower.
@@ -195,6 +198,8 @@ def blank_comments(text: str) -> str:
     >>> blank_comments('STATS ; -- "counts"\\nLOAD "a--b" ;')
     'STATS ;            \\nLOAD "a--b" ;'
     """
+    if text.startswith("\ufeff"):
+        text = " " + text[1:]
     if "--" not in text:
         return text
     return _COMMENTS_AND_STRINGS.sub(

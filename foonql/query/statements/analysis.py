@@ -40,7 +40,7 @@ def figure_path(written: str | None, node: ast.Node, ctx: QueryContext) -> Path 
     if written is None:
         return None
     try:
-        return check_figure_path(ctx.output_path(written))
+        return check_figure_path(ctx.output_path(written, node))
     except FoonqlError as error:
         raise ctx.error(str(error), node) from None
 
@@ -176,7 +176,7 @@ def run_frequency(op: FrequencyOp, runtime: Runtime) -> FrequencyResult:
 
 
 def compile_projection(node: ast.Projection, ctx: QueryContext) -> ProjectionOp:
-    return ProjectionOp(node, _or(node.level, DEFAULT_LEVEL), ctx.output_path(node.path))
+    return ProjectionOp(node, _or(node.level, DEFAULT_LEVEL), ctx.output_path(node.path, node))
 
 
 def run_projection(op: ProjectionOp, runtime: Runtime) -> ProjectionResult:

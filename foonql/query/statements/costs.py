@@ -100,7 +100,7 @@ def cost_table_of(node: ast.Costs | None, ctx: QueryContext, name: str | None = 
         _check_success_rates(node, ctx)
         return CostTable(name, by_success_rate=True)
     if isinstance(node, ast.CostFile):
-        return CostFileTable(name, ctx.input_path(node.path), node)
+        return CostFileTable(name, ctx.input_path(node.path, node), node)
     entries = [(entry.motion, entry.cost, entry) for entry in node.entries]
     motions = _checked(entries, ctx.views.motion_types(), "", lambda message, where: ctx.error(message, where))
     return CostTable(name, motions)
@@ -138,6 +138,7 @@ def costs_to_run(costs: CostTable | CostFileTable, runtime: Runtime) -> CostTabl
     node = costs.node
     if not costs.path.exists():
         raise ExecuteError(f"no such file or folder: {node.path}", node.span)
+    runtime.read_from(costs.path)
     try:
         table = read_cost_table(costs.path)
     except (FoonqlError, OSError) as error:

@@ -38,7 +38,7 @@ class ExportResult(StatementResult):
 
 
 def compile_export(node: ast.Export, ctx: QueryContext) -> ExportOp:
-    return ExportOp(node, node.format, ctx.output_path(node.path))
+    return ExportOp(node, node.format, ctx.output_path(node.path, node))
 
 
 def run_export(op: ExportOp, runtime: Runtime) -> ExportResult:

@@ -87,7 +87,7 @@ def compile_generate(node: ast.GenerateMotion, ctx: QueryContext) -> GenerateOp:
         check_constraints(constraints, model.length)
     except MotionError as error:
         raise ctx.error(str(error), node) from None
-    return GenerateOp(node, model.motion_type, constraints, lam, ctx.output_path(node.path),
+    return GenerateOp(node, model.motion_type, constraints, lam, ctx.output_path(node.path, node),
                       figure_path(node.plot, node, ctx))
 
 

@@ -149,13 +149,14 @@ def run_kitchen(op: KitchenOp | ReadKitchenOp, runtime: Runtime) -> KitchenResul
 
 
 def compile_read_kitchen(node: ast.ReadKitchen, ctx: QueryContext) -> ReadKitchenOp:
-    return ReadKitchenOp(node, node.name, ctx.input_path(node.path))
+    return ReadKitchenOp(node, node.name, ctx.input_path(node.path, node))
 
 
 def _read(op: ReadKitchenOp, runtime: Runtime) -> Kitchen:
     written = op.statement.path
     if not op.path.exists():
         raise ExecuteError(f"no such file or folder: {written}", op.statement.span)
+    runtime.read_from(op.path)
     try:
         patterns = read_kitchen(op.path)
     except (FoonqlError, OSError) as error:

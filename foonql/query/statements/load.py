@@ -65,7 +65,7 @@ def compile_load(node: ast.Load, ctx: QueryContext) -> LoadOp:
         raise ctx.error("LOAD would change a persistent knowledge base, and the session is read-only "
                         "(open it writable: `--writable`)", node)
     if not node.dataset:
-        return LoadOp(node, tuple(ctx.input_path(path) for path in node.paths))
+        return LoadOp(node, tuple(ctx.input_path(path, node) for path in node.paths))
     unknown = [name for name in node.paths if name not in knowledge.DATASET_NAMES]
     if unknown:
         raise ctx.error(f"no dataset named {quote_string(unknown[0])}; foonql ships "
@@ -78,6 +78,7 @@ def run_load(op: LoadOp, runtime: Runtime) -> LoadResult:
         if not path.exists():
             raise ExecuteError(f"no such file or folder: {written}", op.statement.span)
     paths = op.paths or tuple(knowledge.dataset_dir(name) for name in op.datasets)
+    runtime.read_from(*op.paths)
     before = runtime.kb.unit_count()
     report = knowledge.load(runtime.kb, paths, show_progress=False)
     note = None

@@ -65,7 +65,7 @@ class SimulateResult(StatementResult):
 
 def compile_simulate(node: ast.Simulate, ctx: QueryContext) -> SimulateOp:
     if node.frames is not None:
-        frames = ctx.output_path(node.frames)
+        frames = ctx.output_path(node.frames, node)
     elif ctx.frames_dir is not None:
         frames = ctx.frames_dir / f"line-{node.span.line}"
     else:

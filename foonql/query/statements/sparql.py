@@ -1,4 +1,5 @@
-"""``SPARQL \"\"\"...\"\"\" ;``: a query passed through to the store; an update only in a writable session."""
+"""``SPARQL \"\"\"...\"\"\" ;``: a query passed through to the store; an update only in a writable session,
+``SERVICE`` only in a session that allows it."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from foonql.query.context import QueryContext, Runtime
 from foonql.query.render import table_lines
 from foonql.query.results import StatementResult
 from foonql.query.statements._base import Operation, StatementKind
-from foonql.rdf.sparql_kind import sparql_is_update
+from foonql.rdf.sparql_kind import sparql_is_update, sparql_services
 from foonql.wording import counted
 
 __all__ = ["SparqlOp", "SparqlResult", "SPARQL"]
@@ -58,9 +59,16 @@ class SparqlResult(StatementResult):
 
 
 def compile_sparql(node: ast.Sparql, ctx: QueryContext) -> SparqlOp:
-    update = sparql_is_update(node.query)
+    try:
+        update = sparql_is_update(node.query)
+        services = sparql_services(node.query) if update is not None else []
+    except RecursionError:  # rdflib's recursive SPARQL grammar
+        raise ctx.error("the SPARQL text is nested too deeply to read", node) from None
     if update is None:
         raise ctx.error("the text is neither a SPARQL query nor a SPARQL update", node)
+    if services and not ctx.allow_service:
+        raise ctx.error(f"this SPARQL text calls SERVICE {services[0]}, which makes the store send requests "
+                        "to other servers; refused unless allowed (`foonql run --allow-service`)", node)
     if update and not ctx.writable:
         raise ctx.error("this SPARQL text is an update, and the session is read-only "
                         "(open it writable: `foonql run --writable`)", node)
