@@ -32,10 +32,12 @@ FREQUENCY_COUNTS = ("units", "occurrences")
 MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""
 
-EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json", "foon-json")
-"""Formats the knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON and the reference tools' JSON."""
+EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json", "foon-json", "pddl")
+"""Formats the knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON, the reference tools' JSON,
+and PDDL (a domain and a problem for one goal and kitchen)."""
 
-EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json"}
+EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json",
+                   ".pddl": "pddl"}
 """The export format a file name's suffix stands for."""
 
 EXPORT_SUFFIXES_ALSO = {".json": ("foon-json",)}

@@ -83,6 +83,10 @@ def _run_export(args: argparse.Namespace) -> int:
     from foonql import kb as knowledge
 
     fmt = export_format(args.format, args.output)
+    if fmt == "pddl":
+        from foonql.cli._pddl import export_pddl
+
+        return export_pddl(args)
     with open_kb_from_args(args) as kb:
         if args.output == STDOUT:
             sys.stdout.write(knowledge.export_text(kb, fmt))
@@ -130,9 +134,15 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     export = subparsers.add_parser("export", help="write the knowledge base as RDF, FOON text or JSON")
     add_kb_option(export)
     export.add_argument("--format", choices=EXPORT_FORMATS, default=None,
-                        help="default: the one the suffix of -o names (.ttl .nt .jsonld .txt .json)")
+                        help="default: the one the suffix of -o names (.ttl .nt .jsonld .txt .json .pddl)")
     export.add_argument("-o", "--output", required=True, type=output_file_or_stdout, metavar="FILE",
-                        help="the file to write; - writes to standard output")
+                        help="the file to write; - writes to standard output; pddl: NAME.pddl writes "
+                             "NAME_domain.pddl and NAME_problem.pddl")
+    export.add_argument("--goal", metavar="PHRASE", help="pddl: the goal, as MAKE names it (\"whipped cream\")")
+    export.add_argument("--kitchen", metavar="FILE", type=Path,
+                        help="pddl: a kitchen file (O/S lines or JSON); default: the input-only nodes")
+    export.add_argument("--level", type=int, choices=(1, 2, 3), default=3,
+                        help="pddl: the hierarchy level objects are matched at (default 3)")
     export.set_defaults(func=_run_export)
 
     validate = subparsers.add_parser("validate", help="check the knowledge base against the SHACL shapes")

@@ -44,3 +44,4 @@ def output_folder(text: str) -> Path:
         raise argparse.ArgumentTypeError(f"{text} is a file; name a folder to write into")
     _make_folder(path, text)
     return path
+
