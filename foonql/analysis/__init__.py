@@ -21,7 +21,7 @@ from foonql.analysis.centrality import (
 )
 from foonql.analysis.classify import UTENSILS_FILE, UtensilRule, object_kind, read_utensil_rule, utensil_rule
 from foonql.analysis.drawing import MAX_UNITS, draw_units, layered_layout, select_units, unit_graph
-from foonql.analysis.frequency import COUNTS, FREQUENCY_KINDS, frequency
+from foonql.analysis.frequency import COMPOSITES, COUNTS, FREQUENCY_KINDS, composite_counts, frequency
 from foonql.analysis.plots import KIND_COLOURS, plot_centrality, plot_frequency
 from foonql.analysis.projection import (
     adjacency_matrix,
@@ -32,6 +32,7 @@ from foonql.analysis.projection import (
 )
 
 __all__ = [
+    "COMPOSITES",
     "COUNTS",
     "DIRECTIONS",
     "FREQUENCY_KINDS",
@@ -45,6 +46,7 @@ __all__ = [
     "adjacency_matrix",
     "centralities",
     "centrality",
+    "composite_counts",
     "draw_units",
     "frequency",
     "katz_alpha",

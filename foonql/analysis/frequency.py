@@ -13,8 +13,12 @@ Two ways of counting, both from one query per kind
   2,337 units read. The store cannot see a unit written twice in one file
   (6 of FOON-111's 2,337), so such a repeat counts once.
 
-Motion labels are counted as annotated: a composite unit (``pour*``) counts
-under ``pour*``, apart from ``pour``. Objects are object types (hierarchy
+Motions are counted by motion type, as the reference tools count them
+(foon_api's ``_motionFrequencyReport``): a composite unit (``pour*``) counts
+under ``pour``. With ``composites="apart"`` labels are counted as annotated,
+``pour*`` apart from ``pour`` (as FOON-111's SOURCE.md lists them);
+:func:`composite_counts` gives the composite share of each type, which
+``foonql analyse frequency`` shows beside it. Objects are object types (hierarchy
 level 1); an object counts in a unit when it is among the unit's inputs or
 outputs (ingredients listed inside a state do not count). A state counts in
 a unit when one of the unit's input or output objects is in it.
@@ -26,13 +30,15 @@ from foonql.choices import FREQUENCY_COUNTS, FREQUENCY_KINDS
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
-__all__ = ["FREQUENCY_KINDS", "COUNTS", "frequency"]
+__all__ = ["FREQUENCY_KINDS", "COUNTS", "COMPOSITES", "frequency", "composite_counts"]
 
 COUNTS = FREQUENCY_COUNTS
+COMPOSITES = ("fold", "apart")
+"""How composite motions (``pour*``) count: under their motion type (the default), or apart."""
 
 
 def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
-              count: str = "units") -> list[tuple[str, int]]:
+              count: str = "units", composites: str = "fold") -> list[tuple[str, int]]:
     """The ``top`` most frequent motions, objects or states of ``kb``, most frequent first.
 
     Parameters
@@ -46,6 +52,9 @@ def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
     count : str
         ``"units"`` (functional units of the merged FOON) or
         ``"occurrences"`` (every annotation, see the module notes).
+    composites : str
+        Motions only: ``"fold"`` counts ``pour*`` under ``pour`` (the
+        reference tools' definition), ``"apart"`` under ``pour*``.
 
     Returns
     -------
@@ -65,7 +74,22 @@ def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
         raise FoonValueError(f"Expected a count among {', '.join(COUNTS)}, got {count!r}.")
     if top is not None and top < 0:
         raise FoonValueError(f"Expected a non-negative top, got {top}.")
-    column = COUNTS.index(count) + 1
-    rows = sorted(((row[0], row[column]) for row in kb.named_select(f"analysis_frequency_{of}")),
-                  key=lambda row: (-row[1], row[0]))
+    if composites not in COMPOSITES:
+        raise FoonValueError(f"Expected composites among {', '.join(COMPOSITES)}, got {composites!r}.")
+    counts: dict[str, int] = {}
+    for label, value in _counts(kb, of, count):
+        if of == "motions" and composites == "fold":
+            label = label.removesuffix("*")
+        counts[label] = counts.get(label, 0) + value
+    rows = sorted(counts.items(), key=lambda row: (-row[1], row[0]))
     return rows if top is None else rows[:top]
+
+
+def composite_counts(kb: KnowledgeBase, count: str = "units") -> dict[str, int]:
+    """For each motion type with composite units (``pour*``), how many of its count they are."""
+    return {label[:-1]: value for label, value in _counts(kb, "motions", count) if label.endswith("*")}
+
+
+def _counts(kb: KnowledgeBase, of: str, count: str) -> list[tuple[str, int]]:
+    column = COUNTS.index(count) + 1
+    return [(row[0], row[column]) for row in kb.named_select(f"analysis_frequency_{of}")]

@@ -42,8 +42,8 @@ def _node_keys(kb: KnowledgeBase, level: int) -> tuple[dict[str, str], dict[str,
         names = {iri: object_label for iri, _, object_label in nodes}
     else:
         states: dict[str, set[str]] = defaultdict(set)
-        for iri, _position, state_label, *_ in kb.named_select("read_states"):
-            states[iri].add(state_label)
+        for iri, _position, state_label, _label_id, related in kb.named_select("read_states"):
+            states[iri].add(f"{state_label} [{related}]" if related else state_label)
         names = {
             iri: f"{object_label} ({', '.join(sorted(states[iri]))})" if states.get(iri) else object_label
             for iri, _, object_label in nodes
@@ -74,7 +74,7 @@ def projection(kb: KnowledgeBase, level: int = 1) -> nx.DiGraph:
     kb : KnowledgeBase
         The store to read.
     level : int
-        1 (object types), 2 (types with state labels) or 3 (object nodes).
+        1 (object types), 2 (types with their states and related objects) or 3 (object nodes).
 
     Returns
     -------

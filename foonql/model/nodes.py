@@ -8,7 +8,8 @@ ingredients compare as sets.
 Identity comes at the three hierarchy levels of the reference FOON tools:
 
 1. the object label;
-2. the label and its state labels;
+2. the label and its states with their related objects, without ingredients
+   (``bowl (contains, on [stove])``), as the reference tools' level 2 does;
 3. the label, the states with their ingredients and related objects.
 """
 
@@ -104,7 +105,7 @@ class ObjectNode:
         if level == 3:
             return self._key
         if level == 2:
-            return (self.label, frozenset(state.label for state in self.states))
+            return (self.label, frozenset((state.label, state.related) for state in self.states))
         check_level(level)
         return (self.label,)
 

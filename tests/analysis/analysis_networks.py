@@ -54,7 +54,7 @@ def node_name(node: ObjectNode, level: int) -> str:
         return node.label
     if level == 3:
         return str(node)
-    states = sorted({state.label for state in node.states})
+    states = sorted({f"{state.label} [{state.related}]" if state.related else state.label for state in node.states})
     return f"{node.label} ({', '.join(states)})" if states else node.label
 
 

@@ -35,9 +35,11 @@ def test_identity_at_each_level():
     chopped_bowl = ObjectNode("onion", (State("chopped"), State("in", related="bowl")))
     chopped_pan = ObjectNode("onion", (State("chopped"), State("in", related="pan")))
     sliced = ObjectNode("onion", (State("sliced"),))
+    salted_bowl = ObjectNode("onion", (State("chopped", {"salt"}), State("in", related="bowl")))
     assert chopped_bowl.key(1) == sliced.key(1)
-    assert chopped_bowl.key(2) == chopped_pan.key(2) != sliced.key(2)
-    assert chopped_bowl.key(3) != chopped_pan.key(3)
+    # level 2 keeps related objects and drops ingredients, as the reference tools' level 2 does
+    assert chopped_bowl.key(2) == salted_bowl.key(2) != chopped_pan.key(2) != sliced.key(2)
+    assert chopped_bowl.key(3) != chopped_pan.key(3) and chopped_bowl.key(3) != salted_bowl.key(3)
 
 
 def test_ids_are_not_identity():

@@ -101,7 +101,7 @@ def test_literals_resolve_exactly_first(recipes):
 def test_literals_resolve_at_their_level(recipes):
     # at level 2 the ingredients do not count: a literal with other ingredients is the same node
     written = node("bowl", State("contains", frozenset({"nothing like it"})))
-    assert recipes.resolve_object(written, level=2).key(2) == ("bowl", frozenset({"contains"}))
+    assert recipes.resolve_object(written, level=2).key(2) == ("bowl", frozenset({("contains", None)}))
     with pytest.raises(UnknownObjectError):
         recipes.resolve_object(written, level=3)
 
