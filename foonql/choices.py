@@ -11,6 +11,8 @@ __all__ = [
     "CENTRALITY_DIRECTIONS",
     "FREQUENCY_KINDS",
     "FREQUENCY_COUNTS",
+    "FREQUENCY_COMPOSITES",
+    "CENTRALITY_CONVENTIONS",
     "MAX_DRAWN_UNITS",
     "EXPORT_FORMATS",
     "EXPORT_SUFFIXES",
@@ -28,6 +30,12 @@ FREQUENCY_KINDS = ("motions", "objects", "states")
 
 FREQUENCY_COUNTS = ("units", "occurrences")
 """Frequencies over merged units, or over every annotated occurrence."""
+
+FREQUENCY_COMPOSITES = ("fold", "apart")
+"""How composite motions (``pour*``) count: under their motion type (as the reference does), or apart."""
+
+CENTRALITY_CONVENTIONS = ("foonql", "reference")
+"""Whose definitions centrality follows: foonql's (networkx's) or the reference tools'."""
 
 MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""

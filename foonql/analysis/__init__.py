@@ -10,6 +10,7 @@ Learning", IROS 2016, section "Analysis of FOON".
 """
 
 from foonql.analysis.centrality import (
+    CONVENTIONS,
     DIRECTIONS,
     KATZ_FRACTION,
     MEASURES,
@@ -33,6 +34,7 @@ from foonql.analysis.projection import (
 
 __all__ = [
     "COMPOSITES",
+    "CONVENTIONS",
     "COUNTS",
     "DIRECTIONS",
     "FREQUENCY_KINDS",

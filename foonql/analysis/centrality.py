@@ -16,6 +16,16 @@ milliseconds:
   walks that eigenvector centrality counts, halfway between degree
   (``alpha -> 0``) and eigenvector centrality (``alpha -> 1/lambda_max``).
 
+``conventions="reference"`` computes them as the reference tools do
+(foon_api's ``_calculateCentrality``, with its eigenvector read as a column,
+its fault being a row): on the directed projection along out-edges with the
+identity added to the adjacency matrix (``M = A + I``), degree the number of
+out-neighbours with the object itself when a unit has it among both its
+inputs and outputs, eigenvector the dominant right eigenvector of ``M``, and
+Katz the solution of ``(I - alpha M) x = 1`` with ``alpha = 1 / (lambda_max(M)
++ 0.25)``. Scores are then the reference's own numbers (counts for degree,
+Katz unscaled), so they compare with its files.
+
 ``direction`` says which edges count. ``"undirected"`` (the default) forgets
 the direction of the projection's edges, as the paper's analysis did: an
 object is central when it is joined to many central objects, made from them
@@ -41,7 +51,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from foonql.analysis.projection import adjacency_matrix, projection
-from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES
+from foonql.choices import CENTRALITY_CONVENTIONS, CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES
 from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -49,6 +59,7 @@ __all__ = [
     "MEASURES",
     "DIRECTIONS",
     "KATZ_FRACTION",
+    "CONVENTIONS",
     "CentralityRow",
     "katz_alpha",
     "centralities",
@@ -59,6 +70,8 @@ __all__ = [
 MEASURES = CENTRALITY_MEASURES
 DIRECTIONS = CENTRALITY_DIRECTIONS
 KATZ_FRACTION = 0.5
+CONVENTIONS = CENTRALITY_CONVENTIONS
+_REFERENCE_KATZ_SHIFT = 0.25
 _DENSE_BELOW = 64
 _ZERO = 1e-12
 
@@ -75,11 +88,21 @@ class CentralityRow:
     measure: str
 
 
-def _check(measure: str, direction: str) -> None:
+def _check(measure: str, direction: str | None, conventions: str = "foonql") -> str:
+    """Check the arguments; return the direction (the conventions' own when None)."""
     if measure not in MEASURES:
         raise FoonValueError(f"Expected a centrality measure among {', '.join(MEASURES)}, got {measure!r}.")
+    if conventions not in CONVENTIONS:
+        raise FoonValueError(f"Expected conventions among {', '.join(CONVENTIONS)}, got {conventions!r}.")
+    if conventions == "reference":
+        if direction not in (None, "out"):
+            raise FoonValueError(f"the reference's centrality counts out-edges; direction {direction!r} "
+                                 "does not apply to it")
+        return "out"
+    direction = "undirected" if direction is None else direction
     if direction not in DIRECTIONS:
         raise FoonValueError(f"Expected a direction among {', '.join(DIRECTIONS)}, got {direction!r}.")
+    return direction
 
 
 def _incoming(G: nx.DiGraph, direction: str) -> sp.csr_array:
@@ -124,7 +147,7 @@ def katz_alpha(largest_eigenvalue: float) -> float:
 
 
 def centralities(
-    G: nx.DiGraph, measures: Iterable[str] = MEASURES, direction: str = "undirected"
+    G: nx.DiGraph, measures: Iterable[str] = MEASURES, direction: str | None = None, conventions: str = "foonql"
 ) -> dict[str, dict[str, float]]:
     """The centralities of every node of a projection, by measure.
 
@@ -135,8 +158,11 @@ def centralities(
         or any directed graph without self-loops.
     measures : iterable of str
         Among ``"degree"``, ``"eigenvector"``, ``"katz"``.
-    direction : str
-        ``"undirected"``, ``"in"`` or ``"out"`` (see the module notes).
+    direction : str or None
+        ``"undirected"`` (foonql's default), ``"in"`` or ``"out"`` (the only
+        one, and the default, of the reference's conventions).
+    conventions : str
+        ``"foonql"`` or ``"reference"`` (see the module notes).
 
     Returns
     -------
@@ -159,9 +185,12 @@ def centralities(
     """
     measures = list(dict.fromkeys(measures))
     for measure in measures:
-        _check(measure, direction)
+        _check(measure, direction, conventions)
+    direction = _check(MEASURES[0], direction, conventions)
     if len(G) == 0:
         raise AnalysisError("cannot compute centrality on an empty projection")
+    if conventions == "reference":
+        return _reference(G, measures)
     nodes = list(G)
     M = _incoming(G, direction)
     results: dict[str, dict[str, float]] = {}
@@ -175,6 +204,29 @@ def centralities(
         results["eigenvector"] = dict(zip(nodes, _eigenvector(largest, second, vector, direction).tolist()))
     if "katz" in measures:
         results["katz"] = dict(zip(nodes, _katz(M, katz_alpha(largest)).tolist()))
+    return {measure: results[measure] for measure in measures}
+
+
+def _reference(G: nx.DiGraph, measures: list[str]) -> dict[str, dict[str, float]]:
+    """The reference tools' degree, eigenvector and Katz centrality (see the module notes)."""
+    import scipy.sparse.linalg as spla
+
+    nodes = list(G)
+    A = _incoming(G, "out")
+    M = (A + sp.identity(len(nodes), format="csr")).tocsr()
+    results: dict[str, dict[str, float]] = {}
+    if "degree" in measures:
+        loops = set(G.graph.get("self_loops", ()))
+        counts = np.asarray(A.sum(axis=1)).ravel()
+        results["degree"] = {node: float(count + (node in loops)) for node, count in zip(nodes, counts)}
+    if "eigenvector" in measures or "katz" in measures:
+        largest, second, vector = _dominant(M, symmetric=False)
+    if "eigenvector" in measures:
+        results["eigenvector"] = dict(zip(nodes, _eigenvector(largest, second, vector, "out").tolist()))
+    if "katz" in measures:
+        alpha = 1.0 / (largest + _REFERENCE_KATZ_SHIFT)
+        system = (sp.identity(len(nodes), format="csc") - alpha * M).tocsc()
+        results["katz"] = dict(zip(nodes, spla.spsolve(system, np.ones(len(nodes))).tolist()))
     return {measure: results[measure] for measure in measures}
 
 
@@ -226,12 +278,12 @@ def rank_rows(G: nx.DiGraph, scores: dict[str, float], measure: str,
 
 
 def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = 1, top: int | None = 10,
-               bottom: int = 0, direction: str = "undirected") -> list[CentralityRow]:
+               bottom: int = 0, direction: str | None = None, conventions: str = "foonql") -> list[CentralityRow]:
     """The most (and least) central objects of ``kb`` by ``measure`` at hierarchy ``level``.
 
     Computed on :func:`~foonql.analysis.projection.projection` (cached per
     store change); see :func:`centralities` for ``direction`` and
-    :func:`rank_rows` for ``top`` and ``bottom``. Each row says whether the
+    ``conventions``, :func:`rank_rows` for ``top`` and ``bottom``. Each row says whether the
     object is a utensil or an ingredient.
 
     Examples
@@ -241,7 +293,7 @@ def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = 1, top: 
     >>> [row.rank for row in rows], rows[0].measure
     ([1, 2, 3], 'katz')
     """
-    _check(measure, direction)
+    direction = _check(measure, direction, conventions)
     G = projection(kb, level)
-    scores = centralities(G, [measure], direction)[measure]
+    scores = centralities(G, [measure], direction, conventions)[measure]
     return rank_rows(G, scores, measure, top, bottom)

@@ -26,15 +26,14 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
-from foonql.choices import FREQUENCY_COUNTS, FREQUENCY_KINDS
+from foonql.choices import FREQUENCY_COMPOSITES, FREQUENCY_COUNTS, FREQUENCY_KINDS
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = ["FREQUENCY_KINDS", "COUNTS", "COMPOSITES", "frequency", "composite_counts"]
 
 COUNTS = FREQUENCY_COUNTS
-COMPOSITES = ("fold", "apart")
-"""How composite motions (``pour*``) count: under their motion type (the default), or apart."""
+COMPOSITES = FREQUENCY_COMPOSITES
 
 
 def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,

@@ -55,11 +55,14 @@ def _node_keys(kb: KnowledgeBase, level: int) -> tuple[dict[str, str], dict[str,
 def _build(kb: KnowledgeBase, level: int, rule: UtensilRule) -> nx.DiGraph:
     names, objects = _node_keys(kb, level)
     units: dict[tuple[str, str], set[str]] = defaultdict(set)
+    loops: set[str] = set()
     for unit, source, target in kb.named_select("analysis_node_pairs"):
         edge = (names[source], names[target])
         if edge[0] != edge[1]:
             units[edge].add(unit)
-    graph = nx.DiGraph(level=level)
+        else:
+            loops.add(edge[0])
+    graph = nx.DiGraph(level=level, self_loops=tuple(sorted(loops)))
     for name in sorted(objects):
         graph.add_node(name, object=objects[name], kind=rule.kind(objects[name]))
     graph.add_edges_from((source, target, {"units": len(ids)}) for (source, target), ids in units.items())
@@ -87,7 +90,8 @@ def projection(kb: KnowledgeBase, level: int = 1) -> nx.DiGraph:
         ``units``, how many units do. Self-loops (an object among both the
         inputs and the outputs of a unit, at the level) are left out. Every
         object node of the store is a node, joined to others or not.
-        ``graph.graph["level"]`` is the level.
+        ``graph.graph["level"]`` is the level, ``graph.graph["self_loops"]``
+        the objects left out of a self-loop (which the reference tools' degree counts).
 
     Examples
     --------

@@ -10,7 +10,14 @@ from collections.abc import Callable, Sequence
 
 from typing import TYPE_CHECKING
 
-from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES, FREQUENCY_COUNTS, FREQUENCY_KINDS
+from foonql.choices import (
+    CENTRALITY_CONVENTIONS,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+    FREQUENCY_COMPOSITES,
+    FREQUENCY_COUNTS,
+    FREQUENCY_KINDS,
+)
 from foonql.cli._load import add_kb_option, open_kb_from_args
 from foonql.cli._paths import output_file
 from foonql.errors import FoonValueError
@@ -42,12 +49,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="centrality: also the N last rows (default: as many as --top; 0 for none)")
     parser.add_argument("--measure", choices=(*CENTRALITY_MEASURES, "all"), default="all",
                         help="centrality measure (default: all three)")
-    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default="undirected",
+    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default=None,
                         help="centrality: which edges count (default undirected, as in the paper)")
+    parser.add_argument("--like", choices=CENTRALITY_CONVENTIONS, default="foonql",
+                        help="centrality: foonql's definitions (default) or the reference tools' (directed "
+                             "out-edges, identity diagonal, their Katz alpha; their scores)")
     parser.add_argument("--of", choices=FREQUENCY_KINDS, default=None,
                         help="frequency: of motions (default), objects or states")
     parser.add_argument("--count", choices=FREQUENCY_COUNTS, default="units",
                         help="frequency: count merged units (default) or every annotated occurrence")
+    parser.add_argument("--composites", choices=FREQUENCY_COMPOSITES, default="fold",
+                        help="frequency of motions: count pour* under pour (default, as the reference "
+                             "does) or apart")
     parser.add_argument("--format", choices=("text", "json", "csv"), default="text")
     parser.add_argument("--plot", type=output_file, metavar="FILE.png|FILE.svg", default=None,
                         help="centrality, frequency: also draw a chart to this file")
@@ -81,6 +94,7 @@ def run_analyse(args: argparse.Namespace) -> int:
 def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
     from foonql.analysis import (
         centrality,
+        composite_counts,
         frequency,
         plot_centrality,
         plot_frequency,
@@ -94,17 +108,22 @@ def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
         measures = CENTRALITY_MEASURES if args.measure == "all" else (args.measure,)
         bottom = args.top if args.bottom is None else args.bottom
         rows = [row for measure in measures
-                for row in centrality(kb, measure, level, args.top, bottom, args.direction)]
+                for row in centrality(kb, measure, level, args.top, bottom, args.direction, args.like)]
+        direction = args.direction or ("out" if args.like == "reference" else "undirected")
+        described = f"{direction}, like the reference" if args.like == "reference" else direction
         header = ("measure", "rank", "name", "object", "kind", "score")
         _emit(args.format, header, [(r.measure, r.rank, r.name, r.object, r.kind, r.score) for r in rows],
-              lambda: _centrality_text(rows, level, args.direction))
+              lambda: _centrality_text(rows, level, described))
         if args.plot:
-            plot_centrality(rows, args.plot, title=f"Object centrality, level {level} ({args.direction})")
+            plot_centrality(rows, args.plot, title=f"Object centrality, level {level} ({described})")
     elif args.view == "frequency":
         of = args.of or "motions"
-        rows = frequency(kb, of, args.top, args.count)
+        rows = frequency(kb, of, args.top, args.count, args.composites)
+        composites = composite_counts(kb, args.count) if of == "motions" and args.composites == "fold" else {}
         _emit(args.format, ("label", "count"), rows,
-              lambda: [f"{of} by {args.count}", *(f"{count:>7}  {label}" for label, count in rows)])
+              lambda: [f"{of} by {args.count}",
+                       *(f"{count:>7}  {label}" + (f"  ({composites[label]} of them {label}*)"
+                                                    if label in composites else "") for label, count in rows)])
         if args.plot:
             counted = "functional units" if args.count == "units" else "annotated occurrences"
             plot_frequency(rows, args.plot, title=f"{len(rows)} most frequent {of}", counted=counted)

@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import pytest
 
-from foonql.formats import write_fga_json, write_foon
+from foonql.formats import read_foon, write_fga_json, write_foon
+from foonql.model import FoonNetwork
 from foonql.kb import load
 from foonql.rdf import open_kb
-from tests.formats.reference_api import reference_api, run_reference_loader
+from tests.conftest import foon111_files
+from tests.formats.reference_api import reference_api, run_reference_loader, run_reference_loader_each
 
 pytestmark = pytest.mark.slow
 
@@ -53,3 +55,12 @@ def test_the_reference_loader_reads_the_reference_json_export_of_merged_foon111(
     counts = run_reference_loader(api, [path], patch_json=True)
     assert counts["error"] is None
     assert counts["units"] == [unit + 1 for unit in REFERENCE_UNITS]
+
+
+def test_the_reference_loader_reads_each_foon111_file_as_foonql_does_but_0018(foon111_dir):
+    """The one unit the reference's merge lacks: 0018's output-less unit, glued to the next one."""
+    api = reference_api()
+    counts = run_reference_loader_each(api, foon111_files())
+    ours = {path.name: len(FoonNetwork(read_foon(path).units)) for path in foon111_files()}
+    differing = {name: (ours[name], count) for name, count in counts.items() if count != ours[name]}
+    assert differing == {"0018-barbecue-style_country_ribs.txt": (21, 20)}
