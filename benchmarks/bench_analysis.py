@@ -60,11 +60,14 @@ def main() -> None:
         G = cold_projection()
         seconds_p, cpu_p = timed(cold_projection, runs)
         seconds_c, cpu_c = timed(lambda G=G: centralities(G, MEASURES), runs)
+        seconds_r, cpu_r = timed(lambda G=G: centralities(G, MEASURES, conventions="reference"), runs)
         seconds_both, cpu_both = timed(lambda: centralities(cold_projection(), MEASURES), runs)
         print(f"level {level}: {len(G)} objects, {G.number_of_edges()} edges; projection {seconds_p:.3f} s "
               f"(CPU {cpu_p:.3f}), 3 centralities {seconds_c:.3f} s (CPU {cpu_c:.3f}); together "
               f"{seconds_both:.3f} s (CPU {cpu_both:.3f}), {_verdict(seconds_both, CENTRALITY_TARGET)}; "
               f"reference tools {REFERENCE_CENTRALITY[level]} s")
+        print(f"  like the reference: 3 centralities {seconds_r:.3f} s (CPU {cpu_r:.3f}), "
+              f"{seconds_r / seconds_c:.2f}x foonql's own")
 
     for of in FREQUENCY_KINDS:  # one query gives both counts (units and occurrences)
         seconds, cpu = timed(lambda of=of: frequency(kb, of, 10), runs * 3)
