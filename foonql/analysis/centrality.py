@@ -51,11 +51,23 @@ import numpy as np
 import scipy.sparse as sp
 
 from foonql.analysis.projection import adjacency_matrix, projection
-from foonql.choices import CENTRALITY_CONVENTIONS, CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES
+from foonql.choices import (
+    ANALYSIS_LEVEL,
+    ANALYSIS_TOP,
+    CENTRALITY_BOTTOM,
+    CENTRALITY_CONVENTION,
+    CENTRALITY_CONVENTIONS,
+    CENTRALITY_DIRECTION,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+)
 from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = [
+    "DEFAULT_LEVEL",
+    "DEFAULT_TOP",
+    "DEFAULT_BOTTOM",
     "MEASURES",
     "DIRECTIONS",
     "KATZ_FRACTION",
@@ -72,6 +84,10 @@ DIRECTIONS = CENTRALITY_DIRECTIONS
 KATZ_FRACTION = 0.5
 CONVENTIONS = CENTRALITY_CONVENTIONS
 _REFERENCE_KATZ_SHIFT = 0.25
+
+DEFAULT_LEVEL = ANALYSIS_LEVEL
+DEFAULT_TOP = ANALYSIS_TOP
+DEFAULT_BOTTOM = CENTRALITY_BOTTOM
 _DENSE_BELOW = 64
 _ZERO = 1e-12
 
@@ -88,7 +104,7 @@ class CentralityRow:
     measure: str
 
 
-def _check(measure: str, direction: str | None, conventions: str = "foonql") -> str:
+def _check(measure: str, direction: str | None, conventions: str = CENTRALITY_CONVENTION) -> str:
     """Check the arguments; return the direction (the conventions' own when None)."""
     if measure not in MEASURES:
         raise FoonValueError(f"Expected a centrality measure among {', '.join(MEASURES)}, got {measure!r}.")
@@ -99,7 +115,7 @@ def _check(measure: str, direction: str | None, conventions: str = "foonql") -> 
             raise FoonValueError(f"the reference's centrality counts out-edges; direction {direction!r} "
                                  "does not apply to it")
         return "out"
-    direction = "undirected" if direction is None else direction
+    direction = CENTRALITY_DIRECTION if direction is None else direction
     if direction not in DIRECTIONS:
         raise FoonValueError(f"Expected a direction among {', '.join(DIRECTIONS)}, got {direction!r}.")
     return direction
@@ -147,7 +163,8 @@ def katz_alpha(largest_eigenvalue: float) -> float:
 
 
 def centralities(
-    G: nx.DiGraph, measures: Iterable[str] = MEASURES, direction: str | None = None, conventions: str = "foonql"
+    G: nx.DiGraph, measures: Iterable[str] = MEASURES, direction: str | None = None,
+    conventions: str = CENTRALITY_CONVENTION,
 ) -> dict[str, dict[str, float]]:
     """The centralities of every node of a projection, by measure.
 
@@ -277,8 +294,9 @@ def rank_rows(G: nx.DiGraph, scores: dict[str, float], measure: str,
     return rows
 
 
-def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = 1, top: int | None = 10,
-               bottom: int = 0, direction: str | None = None, conventions: str = "foonql") -> list[CentralityRow]:
+def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = DEFAULT_LEVEL,
+               top: int | None = DEFAULT_TOP, bottom: int = DEFAULT_BOTTOM, direction: str | None = None,
+               conventions: str = CENTRALITY_CONVENTION) -> list[CentralityRow]:
     """The most (and least) central objects of ``kb`` by ``measure`` at hierarchy ``level``.
 
     Computed on :func:`~foonql.analysis.projection.projection` (cached per

@@ -26,7 +26,15 @@ a unit when one of the unit's input or output objects is in it.
 
 from __future__ import annotations
 
-from foonql.choices import FREQUENCY_COMPOSITES, FREQUENCY_COUNTS, FREQUENCY_KINDS
+from foonql.choices import (
+    ANALYSIS_TOP,
+    FREQUENCY_COMPOSITE,
+    FREQUENCY_COMPOSITES,
+    FREQUENCY_COUNT,
+    FREQUENCY_COUNTS,
+    FREQUENCY_KINDS,
+    FREQUENCY_OF,
+)
 from foonql.errors import FoonValueError
 from foonql.rdf import KnowledgeBase
 
@@ -36,8 +44,8 @@ COUNTS = FREQUENCY_COUNTS
 COMPOSITES = FREQUENCY_COMPOSITES
 
 
-def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
-              count: str = "units", composites: str = "fold") -> list[tuple[str, int]]:
+def frequency(kb: KnowledgeBase, of: str = FREQUENCY_OF, top: int | None = ANALYSIS_TOP,
+              count: str = FREQUENCY_COUNT, composites: str = FREQUENCY_COMPOSITE) -> list[tuple[str, int]]:
     """The ``top`` most frequent motions, objects or states of ``kb``, most frequent first.
 
     Parameters
@@ -84,7 +92,7 @@ def frequency(kb: KnowledgeBase, of: str = "motions", top: int | None = 10,
     return rows if top is None else rows[:top]
 
 
-def composite_counts(kb: KnowledgeBase, count: str = "units") -> dict[str, int]:
+def composite_counts(kb: KnowledgeBase, count: str = FREQUENCY_COUNT) -> dict[str, int]:
     """For each motion type with composite units (``pour*``), how many of its count they are."""
     return {label[:-1]: value for label, value in _counts(kb, "motions", count) if label.endswith("*")}
 

@@ -15,11 +15,8 @@ __all__ = ["export_pddl"]
 def export_pddl(args: argparse.Namespace) -> int:
     """Write the domain and problem for ``--goal`` and ``--kitchen``: ``NAME.pddl`` gives ``NAME_domain.pddl``
     and ``NAME_problem.pddl``, another path a folder holding ``domain.pddl`` and ``problem.pddl``."""
-    from foonql.algorithms import build_index, default_kitchen
+    from foonql import Vocabulary, build_index, default_kitchen, pddl_for_goal, read_kitchen, write_pddl
     from foonql.cli._load import open_kb_from_args
-    from foonql.formats.pddl import pddl_for_goal, write_pddl
-    from foonql.query.compile import read_kitchen_file
-    from foonql.query.resolve import Vocabulary
 
     if not args.goal:
         raise FoonValueError("--format pddl needs --goal PHRASE: the object to make, as MAKE names it")
@@ -29,7 +26,7 @@ def export_pddl(args: argparse.Namespace) -> int:
         network = kb.network()
         index = build_index(network, args.level)
         goal = Vocabulary(network).resolve_phrase(args.goal)
-        kitchen = read_kitchen_file(args.kitchen) if args.kitchen else default_kitchen(index)
+        kitchen = read_kitchen(args.kitchen) if args.kitchen else default_kitchen(index)
         task = pddl_for_goal(index, goal, kitchen, goal.label)
         domain, problem = write_pddl(task, args.output)
     print(f"wrote {domain} ({counted(len(task.actions), 'operator')}) and {problem} "

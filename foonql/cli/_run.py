@@ -14,8 +14,8 @@ from foonql.cli._load import add_kb_option, open_kb_from_args
 from foonql.errors import FoonValueError
 
 if TYPE_CHECKING:
-    from foonql.query.results import StatementResult
-    from foonql.query.session import Session
+    from foonql import StatementResult
+    from foonql import Session
 
 __all__ = ["register", "run_run", "read_script", "open_session", "print_results"]
 
@@ -57,9 +57,10 @@ def read_script(name: str) -> tuple[str, str, Path]:
 
 def open_session(args: argparse.Namespace, base_dir: Path, **options) -> Session:
     """A session on the knowledge base ``--kb`` names, with paths from ``base_dir``."""
-    from foonql.query.session import Session
+    from foonql import Session
 
-    return Session(open_kb_from_args(args), getattr(args, "writable", False), base_dir, **options)
+    kb = None if args.kb is None else open_kb_from_args(args)  # None: the embedded recipes, which say so
+    return Session(kb, getattr(args, "writable", False), base_dir, **options)
 
 
 def print_results(results: Iterable[StatementResult], fmt: str) -> list[StatementResult]:
