@@ -6,9 +6,12 @@ reference tools (see ``reference_api.py``).
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import pytest
 
-from foonql.formats import read_foon, write_fga_json, write_foon
+from foonql.formats import check_foon, read_foon, write_fga_json, write_foon
 from foonql.model import FoonNetwork
 from foonql.kb import load
 from foonql.rdf import open_kb
@@ -64,3 +67,19 @@ def test_the_reference_loader_reads_each_foon111_file_as_foonql_does_but_0018(fo
     ours = {path.name: len(FoonNetwork(read_foon(path).units)) for path in foon111_files()}
     differing = {name: (ours[name], count) for name, count in counts.items() if count != ours[name]}
     assert differing == {"0018-barbecue-style_country_ribs.txt": (21, 20)}
+
+
+def test_every_task_tree_generation_subgraph_loads():
+    """All of task-tree-generation's subgraphs (FOONQL_REFERENCE_TTG names a checkout of it) load."""
+    location = os.environ.get("FOONQL_REFERENCE_TTG")
+    if not location or not (Path(location) / "subgraphs" / "TXT").is_dir():
+        pytest.skip("task-tree-generation is not at hand: set FOONQL_REFERENCE_TTG to a checkout of "
+                    "https://github.com/sadman3/task-tree-generation to run this test")
+    subgraphs = Path(location) / "subgraphs"
+    for folder, units in (("TXT", 2488), ("JSON", 2487)):
+        kb = open_kb()
+        report = load(kb, [subgraphs / folder], show_progress=False)
+        assert (report.sources, report.units_read) == (111, units)
+    refused = {path.name for path in sorted((subgraphs / "TXT").glob("*.txt")) if check_foon(path)[0]}
+    assert refused == {"0032-cheeseburger.txt", "0083-pastel-fried_savory_pastry.txt"}
+    assert not [path for path in sorted((subgraphs / "JSON").glob("*.json")) if check_foon(path)[0]]
