@@ -37,8 +37,10 @@ def test_foon111_from_a_store_folder(capsys, foon111_store, tmp_path):
         ("degree", "bowl"), ("eigenvector", "bowl"), ("katz", "bowl")]
     assert (tmp_path / "c.png").is_file()
     code, out, _ = _run(capsys, "analyse", "frequency", "--kb", foon111_store, "--top", "2", "--count",
-                        "occurrences", "--format", "csv")
+                        "occurrences", "--format", "csv", "--composites", "apart")
     assert code == 0 and list(csv.reader(io.StringIO(out)))[1:] == [["pour", "479"], ["pick-and-place", "413"]]
+    code, out, _ = _run(capsys, "analyse", "frequency", "--kb", foon111_store, "--top", "1")
+    assert code == 0 and out.splitlines()[1].split() == ["490", "pour", "(21", "of", "them", "pour*)"]
 
 
 def test_centrality_text_lists_top_and_bottom(capsys):
