@@ -81,14 +81,15 @@ from foonql.query.notation import (
     _comma_list,
     _cost_file,
     _either,
-    _inner,
+    _middle,
     _joined,
     _named,
     _punctuation,
     _single,
+    _span,
     cost_expr,
     cost_table_name,
-    goal,
+    named_goal,
     integer,
     kitchen_expr,
     kitchen_name,
@@ -100,7 +101,7 @@ from foonql.query.notation import (
     word,
 )
 
-__all__ = ["KEYWORDS", "STATEMENT", "STATEMENT_KEYWORDS", "STATEMENT_RULES", "statement", "script"]
+__all__ = ["KEYWORDS", "STATEMENT", "STATEMENT_KEYWORDS", "STATEMENT_RULES"]
 
 # --- clauses ---------------------------------------------------------------------------
 
@@ -157,10 +158,13 @@ def _grouped(node_class: type[ast.And] | type[ast.Or], operands: list) -> ast.Co
 
 
 def _fold_condition(tokens: pp.ParseResults) -> ast.Condition:
-    """Operands joined by ``and`` and ``or``, AND binding tighter: ``a or b and c``."""
-    first, *rest = tokens["operands"]
-    conjunctions = [[first]]
-    for operator, operand in zip(tokens.get("operators", ()), rest):
+    """Operands joined by ``and`` and ``or``, AND binding tighter: ``a or b and c``.
+
+    The tokens are read by position (``operand (operator operand)*``).
+    """
+    conjunctions = [[tokens[0]]]
+    for index in range(1, len(tokens), 2):
+        operator, operand = tokens[index], tokens[index + 1]
         if operator == "or":
             conjunctions.append([operand])
         else:
@@ -173,21 +177,22 @@ _LOGIC = _choice(tokens.LOGIC_WORDS)
 
 def _condition(test: pp.ParserElement, description: str) -> pp.ParserElement:
     """condition<T>: ``test`` combined with NOT, AND, OR and parentheses."""
-    condition = pp.Forward().set_name(description).set_parse_action(_single)
-    negation = pp.Forward().set_name(description).set_parse_action(_single)
+    nested = pp.Forward().set_name(description)
+    negation = pp.Forward().set_name(description)
     # negation<T> ::= "NOT" negation<T> | "(" condition<T> ")" | T
     negation <<= (
         test
-        | _Node(NOT - negation("operand"), lambda t, span: ast.Not(t["operand"], span=span))
-        | (LPAR - condition("inner") - _punctuation(")", "`AND`, `OR` or `)`")).set_parse_action(_inner)
+        | _Node(NOT - negation, lambda t, span: ast.Not(t[-1], span=span))
+        | (LPAR - nested - _punctuation(")", "`AND`, `OR` or `)`")).set_parse_action(_middle)
     ).set_name(description)
     # condition<T>   ::= conjunction<T> ( "OR" conjunction<T> )*
     # conjunction<T> ::= negation<T> ( "AND" negation<T> )*
     # (read as one flat list of negations and operators, then folded by precedence:
     # a rule per level cost a dozen parse calls per test)
-    condition <<= (
-        negation("operands*") + pp.ZeroOrMore(_LOGIC("operators*") - negation("operands*"))
+    condition = (
+        negation + pp.ZeroOrMore(_LOGIC - negation)
     ).set_parse_action(_fold_condition).set_name(description)
+    nested <<= condition
     return condition
 
 
@@ -220,7 +225,14 @@ label_condition = _condition(label_test, "a condition (on `label`)")
 
 def _statement(expr: pp.ParserElement, build: Callable[[pp.ParseResults, Span], ast.Node],
                description: str) -> pp.ParserElement:
-    return _Node(expr, build).set_name(description)
+    """The rule of one statement, given the text of that statement alone (up to its ``;``).
+
+    Its span runs from its first word to the end of the text it is given (its
+    ``;``), so it needs no element of its own to find where it ends.
+    """
+    def action(text: str, loc: int, tokens: pp.ParseResults) -> ast.Node:
+        return build(tokens, _span(text, loc, len(text)))
+    return expr.copy().set_parse_action(action).set_name(description)
 
 
 # load ::= "LOAD" "DATASET"? string ( "," string )* ";"
@@ -256,7 +268,7 @@ costs_def = _statement(
 )
 
 # make_head ::= "MAKE" goal "GIVEN" kitchen_expr
-make_head = (MAKE - goal("goal") - GIVEN - kitchen_expr("kitchen")).set_name(
+make_head = (MAKE - named_goal("goal") - GIVEN - kitchen_expr("kitchen")).set_name(
     "`MAKE` goal `GIVEN` kitchen")
 
 
@@ -411,10 +423,6 @@ for _rule in STATEMENT_RULES.values():
     _rule.parse_with_tabs()
 del _rule
 
-statement = pp.MatchFirst(list(STATEMENT_RULES.values())).set_name(STATEMENT)
-
 # script ::= statement*
-# (comments must be blanked first, see tokens.blank_comments; parse_query splits the
-# script at the `;` that end statements and parses each by the rule its first word names)
-script = (pp.ZeroOrMore(statement) + pp.StringEnd().set_name(STATEMENT)).set_name("a script")
-script.parse_with_tabs()
+# (parse_query blanks the comments, splits the script at the `;` that end statements and
+# parses each part by the rule its first word names)

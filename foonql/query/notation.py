@@ -43,6 +43,7 @@ __all__ = [
     "state",
     "state_list",
     "goal",
+    "named_goal",
     "kitchen_set",
     "kitchen_expr",
     "cost_expr",
@@ -115,9 +116,9 @@ def _single(tokens: pp.ParseResults) -> ast.Node:
     return tokens[0]
 
 
-def _inner(tokens: pp.ParseResults) -> ast.Node:
+def _middle(tokens: pp.ParseResults) -> ast.Node:
     """What parentheses hold: ``( x )`` is ``x``, its span that of ``x``."""
-    return tokens["inner"]
+    return tokens[1]
 
 
 def _either(names: list[str]) -> str:
@@ -374,10 +375,15 @@ object_literal = (
 ).set_name("an object (a label in quotes)").set_parse_action(_single)
 
 # goal ::= object        /* a string alone is a phrase, with states an object */
-goal = (
-    _fast_object.copy().set_parse_action(_fast_action(as_goal=True))
-    | _Node(_object_body(), _goal)
-).set_name("a goal (a phrase or an object, in quotes)").set_parse_action(_single)
+_GOAL = "a goal (a phrase or an object, in quotes)"
+_goal_alternatives = (_fast_object.copy().set_parse_action(_fast_action(as_goal=True)),
+                      _Node(_object_body(), _goal))
+goal = pp.MatchFirst(_goal_alternatives).set_name(_GOAL)
+
+
+def named_goal(results_name: str) -> pp.ParserElement:
+    """:data:`goal` under ``results_name``, each alternative named (the name then holds the node itself)."""
+    return pp.MatchFirst([alternative(results_name) for alternative in _goal_alternatives]).set_name(_GOAL)
 
 # states ::= ( state ( "," state )* )?   (an object's states without the parentheses)
 state_list = pp.Opt(_comma_list(state("states*"))).set_name("states")
@@ -407,33 +413,35 @@ _kitchen_set_by_rules = _braced(object_literal, "objects", "an object", ast.Kitc
     "a kitchen set")
 kitchen_set = (
     _fast_kitchen_set.set_parse_action(_fast_kitchen_literal) | _kitchen_set_by_rules
-).set_name("a kitchen set").set_parse_action(_single)
+).set_name("a kitchen set")
 
 _A_KITCHEN = "a kitchen (a name or `{`)"
-kitchen_expr = pp.Forward().set_name(_A_KITCHEN).set_parse_action(_single)
+_nested_kitchen = pp.Forward().set_name(_A_KITCHEN)
 # kitchen_term ::= name | "KITCHEN" | kitchen_set | "(" kitchen_expr ")"
 # (the name takes ``kitchen`` too: the default kitchen, KitchenRef("kitchen"))
 kitchen_term = (
     name.copy().set_parse_action(_reference(ast.KitchenRef, "a kitchen", (ast.DEFAULT_KITCHEN,)))
     | kitchen_set
-    | (LPAR - kitchen_expr("inner") - _punctuation(")", "`+`, `-` or `)`")).set_parse_action(_inner)
-).set_name(_A_KITCHEN).set_parse_action(_single)
+    | (LPAR - _nested_kitchen - _punctuation(")", "`+`, `-` or `)`")).set_parse_action(_middle)
+).set_name(_A_KITCHEN)
 
 
 def _fold_kitchens(tokens: pp.ParseResults) -> ast.KitchenExpr:
-    result, *rest = tokens["operands"]
-    for operator, right in zip(tokens.get("operators", ()), rest):
-        result = ast.KitchenCombination(operator, result, right, span=_joined(result, right))
+    """``term (op term)*`` as a left-to-right tree (read by position: names cost a call each)."""
+    result = tokens[0]
+    for index in range(1, len(tokens), 2):
+        right = tokens[index + 1]
+        result = ast.KitchenCombination(tokens[index], result, right, span=_joined(result, right))
     return result
 
 
 # kitchen_expr ::= kitchen_term ( ( "+" | "-" ) kitchen_term )*
 _kitchen_operator = pp.one_of("+ -").set_name("`+` or `-`")
 # (no span of its own: a combination spans its operands, a single term is itself)
-kitchen_expr <<= (
-    kitchen_term("operands*")
-    + pp.ZeroOrMore(_kitchen_operator("operators*") - kitchen_term("operands*"))
+kitchen_expr = (
+    kitchen_term + pp.ZeroOrMore(_kitchen_operator - kitchen_term)
 ).set_parse_action(_fold_kitchens).set_name(_A_KITCHEN)
+_nested_kitchen <<= kitchen_expr
 
 kitchen_name = name.copy().set_parse_action(_new_name("a kitchen")).set_name("a kitchen name")
 
