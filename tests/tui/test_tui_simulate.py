@@ -48,7 +48,7 @@ async def test_a_goal_that_cannot_be_made_or_a_wrong_statement_is_reported(app):
         log = app.query_one(SimulationLog)
         for text, message in (
             ('KITCHEN bare = { "plate" (empty) } ; SIMULATE MAKE "buttered bread" GIVEN bare ;',
-             "MAKE bread (toasted, buttered, on [plate]) GIVEN bare USING optimal: not found"),
+             'MAKE "bread" (toasted, buttered, on [plate]) GIVEN bare USING optimal: not found'),
             ("STATS ;", "no SIMULATE statement was run"),
             ("SIMULATE MAKE ;", "simulate:1:15: expected a goal (a phrase or an object, in quotes) after `MAKE`"),
         ):
