@@ -17,7 +17,7 @@ import pyparsing as pp
 
 from foonql.errors import QuerySyntaxError, Span
 from foonql.query import ast, grammar, notation
-from foonql.query.tokens import Token, blank_comments, statement_spans, tokenize
+from foonql.query.tokens import Token, blank_comments, is_keyword, quote_string, statement_spans, tokenize
 
 __all__ = ["parse_query", "parse_object", "parse_states"]
 
@@ -175,6 +175,19 @@ def _unclosed_bracket(tokens: list[Token], before: int) -> Token | None:
     return stack[-1]
 
 
+def _open_bracket(tokens: list[Token], before: int) -> bool:
+    """Whether a bracket opened before ``tokens[before]`` is still open there."""
+    depth = 0
+    for token in tokens[:before]:
+        if token.text == ";":
+            depth = 0
+        elif token.text in _OPENERS:
+            depth += 1
+        elif token.text in _CLOSERS:
+            depth = max(0, depth - 1)
+    return depth > 0
+
+
 def _suggestion(found: Token, expected: str) -> str | None:
     """The keyword that ``found`` most likely misspells, among those ``expected`` names."""
     if found.kind != "word":
@@ -210,6 +223,11 @@ def _syntax_error(text: str, source: str, loc: int, message: str) -> QuerySyntax
     if found is not None and (nearest := _suggestion(found, expected)):
         message += f"; did you mean `{nearest}`?"
     bracket = _unclosed_bracket(tokens, index)
+    if (bracket is None and found is not None and previous is not None
+            and found.kind == previous.kind == "word" and is_keyword(found.text)
+            and _open_bracket(tokens, index)):  # a keyword ended a label of bare words
+        message += (f"; `{found.text}` is a keyword, so a label holding it is quoted "
+                    f"(`{quote_string(previous.text + ' ' + found.text)}`)")
     if bracket is not None and f"`{_OPENERS[bracket.text]}`" in expected:
         where = Span.at(text, bracket.start, bracket.end, source)
         message += f"; the `{bracket.text}` at {where.line}:{where.col} is not closed"

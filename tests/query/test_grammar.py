@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from foonql.errors import Span
 from foonql.query import ast, grammar, notation, parse_query, quote_string
+from foonql.query.tokens import is_keyword
 
 HERE = Span(0, 0, 1, 1)  # spans take no part in equality
 
@@ -275,7 +276,9 @@ def test_any_text_survives_quote_string_and_parsing(label):
 
 SPACE = st.sampled_from(["", " ", "  ", "\n", " \n  "])
 WORD = st.from_regex(r"\w[\w'-]{0,8}", fullmatch=True)
-ITEM = st.one_of(WORD, st.text(max_size=8).map(quote_string))
+# bare labels of several words (a statement or clause keyword would end the run)
+WORDS = st.lists(WORD.filter(lambda word: not is_keyword(word)), min_size=1, max_size=3).map(" ".join)
+ITEM = st.one_of(WORD, WORDS, st.text(max_size=8).map(quote_string))
 
 
 @st.composite

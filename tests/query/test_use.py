@@ -97,3 +97,13 @@ def test_unknown_names_in_show_get_did_you_mean(recipes, text, message):
 def test_like_patterns_that_match_nothing_are_an_answer(recipes):
     show, = recipes.run('SHOW UNITS WHERE motion LIKE "whisk%" ;')
     assert show.count == 0
+
+
+def test_a_keyword_inside_a_bare_label_says_to_quote_it():
+    with pytest.raises(Exception) as caught:
+        parse_query('MAKE "x" (attached to [pan]) GIVEN kitchen ;', "q.fql")
+    assert str(caught.value).splitlines()[0] == (
+        "q.fql:1:20: expected `,` or `)` after `attached`, found `to`; `to` is a keyword, "
+        'so a label holding it is quoted (`"attached to"`)')
+    make, = parse_query('MAKE "x" ("attached to" [pan]) GIVEN kitchen ;').statements
+    assert make.goal.states[0].label == "attached to"
