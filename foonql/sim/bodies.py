@@ -99,10 +99,10 @@ def create_body(spec: ShapeSpec, position: tuple[float, float, float], client: i
     body = pb.createMultiBody(baseMass=spec.mass, baseCollisionShapeIndex=collision,
                               baseVisualShapeIndex=visual, basePosition=list(position),
                               baseOrientation=pb.getQuaternionFromEuler((0, 0, yaw)),
-                              physicsClientId=client)
+                              useMaximalCoordinates=True, physicsClientId=client)
     pb.changeDynamics(body, -1, lateralFriction=spec.friction,
                       spinningFriction=0.001, rollingFriction=0.001, restitution=0.0,
-                      physicsClientId=client)
+                      activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=client)
     return body
 
 

@@ -13,9 +13,9 @@ grasp, then a straight line), lifting a tool over the container's rim
 putting a container or tool back where and as it was picked up (straight
 lines over a safe height), and returning to the home posture after each step.
 There is no collision-aware planning and the grasp is a fixed constraint:
-the arm passes through the object it picks, the step's target and the
-bodies the step does not involve (held still meanwhile); what it carries
-collides with everything the step involves.
+the arm passes through the object it picks and the step's target; every
+other body collides with the arm and with what it carries, as it would in
+a kitchen (nothing is frozen to hide a knock).
 A step whose motion type has no model, or that the kitchen cannot map, is
 not simulated, never counted as done; so is a step during which pybullet or
 the motion generation raises (:data:`STEP_FAILURES`).
@@ -36,10 +36,12 @@ from foonql.sim.bodies import grasp_offset
 from foonql.sim.outcomes import (
     STILL_SPEED,
     Outcome,
+    check_path,
     check_placed,
     check_poured,
     check_scooped,
     check_stirred,
+    piece_positions,
     to_local,
 )
 from foonql.sim.report import StepResult
@@ -79,6 +81,7 @@ _TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01}
 _GRASP_TOLERANCE = 0.03
 _HAND_TURN = -math.pi / 2
 _JOINT_SPEED = 1.0
+_LEAD_IN = 0.1
 
 
 
@@ -119,7 +122,8 @@ class StepExecutor:
         self.lam = lam
         self.substeps = max(1, round(_SAMPLE_PERIOD / scene.time_step))
         self.placed: dict[str, int] = {}
-        self.tracking_error = 0.0
+        self.planned: list[tuple[float, float, float]] = []
+        self.reached: list[tuple[float, float, float]] = []
 
     def run(self, staged: StagedStep) -> StepResult:
         """Execute one staged step and return its result.
@@ -148,8 +152,9 @@ class StepExecutor:
         if height < _LOWEST:
             return StepResult(motion, objects, "failed", {"height_m": round(height, 3)}, 0.0, task.skill,
                               f"{task.moved!r} is not on the table any more")
-        self.tracking_error = 0.0
-        self.scene.hold_still(set(self.scene.objects) - self._involved(task))
+        self.planned.clear()
+        self.reached.clear()
+        self.scene.sleep(set(self.scene.objects) - {task.moved, task.target, *task.contents})
         bodies = (self.scene.objects[task.target].body, self.scene.objects[task.moved].body)
         for body in bodies:
             self.arm.set_collisions(body, False)
@@ -163,22 +168,11 @@ class StepExecutor:
         finally:
             for body in bodies:
                 self.arm.set_collisions(body, True)
-        measurements = {**outcome.measurements, "tracking_error_m": round(self.tracking_error, 4)}
-        status = "done" if outcome.done else "failed"
-        reason = None if outcome.done else f"the outcome check of {task.skill} fell short"
+        path = check_path(np.array(self.planned).reshape(-1, 3), np.array(self.reached).reshape(-1, 3))
+        measurements = {**outcome.measurements, **path.measurements}
+        status = "done" if outcome.done and path.done else "failed"
+        reason = outcome.cause or path.cause
         return StepResult(motion, objects, status, measurements, self.scene.sim_time - start, task.skill, reason)
-
-    def _involved(self, task: SceneTask) -> set[str]:
-        """The step's bodies and whatever lies in or on them."""
-        names = {task.moved, task.target, *task.contents}
-        anchors = [(self.scene.pose(name).position, self.scene.objects[name].spec.footprint_radius)
-                   for name in (task.moved, task.target)]
-        for name, obj in self.scene.objects.items():
-            centre = (self.scene.sphere_positions(name).mean(axis=0) if obj.body is None
-                      else np.array(self.scene.pose(name).position))
-            if any(math.dist(centre[:2], anchor[:2]) <= radius for anchor, radius in anchors):
-                names.add(name)
-        return names
 
     def _grasp_frame(self, task: SceneTask, pose: Pose) -> tuple[Pose, Pose]:
         """The frame the step's trajectory moves, and the hand's grasp in that frame.
@@ -215,7 +209,8 @@ class StepExecutor:
         self._line(grasp)
         miss = self._settle_at(grasp)
         if miss > _GRASP_TOLERANCE:
-            return Outcome(False, {"grasp_error_m": round(miss, 4)})
+            return Outcome(False, {"grasp_error_m": round(miss, 4)},
+                           f"the hand missed its grasp by {miss:.3f} m (tolerance {_GRASP_TOLERANCE} m)")
         arm.grasp(moved.body)
         scene.settle(0.1)
         held = scene.pose(task.moved).compose(frame_in_body)
@@ -227,9 +222,12 @@ class StepExecutor:
             level = pb.getQuaternionFromEuler((0.0, 0.0, pb.getEulerFromQuaternion(held.orientation)[2]))
             self._transit(Pose(above, tuple(level)).compose(to_hand))
             held = scene.pose(task.moved).compose(frame_in_body)
+            to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
+        stirring = task.skill in ("stir", "mix")
+        before = self._contents_in(task) if stirring else None
         tips = self._follow([Pose(tuple(v[:3]), tuple(pb.getQuaternionFromEuler(v[3:6]))).compose(to_hand)
-                             for v in path], task.moved, task.target)
+                             for v in path], task.moved, task.target, record=True)
         if task.skill == "pick-and-place":
             self._let_go()
             self.placed[task.target] = self.placed.get(task.target, 0) + 1
@@ -237,8 +235,8 @@ class StepExecutor:
             return check_placed(scene, task.moved, task.target)
         if task.skill == "scoop":
             outcome = check_scooped(scene, task.moved, task.contents)
-        elif task.skill in ("stir", "mix"):
-            outcome = check_stirred(scene, task.target, tips)
+        elif stirring:
+            outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:
             scene.settle(0.6)
             outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle")
@@ -251,7 +249,11 @@ class StepExecutor:
         """Generate the step's motion of frame ``held`` (as it is now) to the target.
 
         The motion is generated in ``held``'s heading (its yaw) and turned
-        back: positions about the start, yaw by the heading.
+        back: positions about the start, yaw by the heading. The generation
+        fits its constraints by least squares, so its first sample may lie a
+        few centimetres from ``held``: the first :data:`_LEAD_IN` of the path
+        is blended from ``held`` into it (minimum jerk), so the hand starts
+        where it is.
         """
         heading = pb.getEulerFromQuaternion(held.orientation)[2]
         to_task = Pose(held.position, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading)))).inverse()
@@ -265,6 +267,9 @@ class StepExecutor:
                                to_task.compose(self.scene.pose(task.target)), self.placed.get(task.target, 0),
                                None if stack is None else stack - held.position[2])
         path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
+        lead = max(2, round(len(path) * _LEAD_IN))
+        blend = 1.0 - minimum_jerk(np.linspace(0.0, 1.0, lead))
+        path[:lead] += blend[:, None] * (np.array(list(start[1].values())) - path[0])
         cos, sin = math.cos(heading), math.sin(heading)
         x, y = path[:, 0].copy(), path[:, 1].copy()
         path[:, 0] = held.position[0] + cos * x - sin * y
@@ -272,6 +277,10 @@ class StepExecutor:
         path[:, 2] += held.position[2]
         path[:, 5] += heading
         return path
+
+    def _contents_in(self, task: SceneTask) -> np.ndarray:
+        """The positions (N, 3) of the pieces of ``task``'s contents, in its target's frame."""
+        return to_local(self.scene.pose(task.target), piece_positions(self.scene, task.contents))
 
     def _stack_top(self, task: SceneTask) -> float | None:
         """The height of the top of the rigid bodies lying on a flat target (None when nothing does)."""
@@ -286,18 +295,22 @@ class StepExecutor:
                 and self.scene.pose(name).position[2] > centre[2] + 0.5 * target.spec.extent[2]]
         return max(tops, default=None)
 
-    def _follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None) -> np.ndarray:
+    def _follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None,
+                record: bool = False) -> np.ndarray:
         """Track hand poses ``targets``, one per 10 ms.
 
         Returns the positions (N, 3) of the object ``name`` at each sample,
-        in the frame of the body ``frame`` as it is at that sample.
+        in the frame of the body ``frame`` as it is at that sample. With
+        ``record`` (the FOON motion) the planned and reached hand positions
+        are kept for the path check.
         """
         positions = []
         for target in targets:
             self.arm.command(self.arm.solve(target))
             self.scene.step(self.substeps)
-            reached = self.arm.hand_pose().position
-            self.tracking_error = max(self.tracking_error, math.dist(reached, target.position))
+            if record:
+                self.planned.append(target.position)
+                self.reached.append(self.arm.hand_pose().position)
             if name is not None:
                 position = np.array([self.scene.pose(name).position])
                 positions.append(to_local(self.scene.pose(frame), position)[0] if frame else position[0])
@@ -328,9 +341,7 @@ class StepExecutor:
         count = max(10, math.ceil(distance / speed / _SAMPLE_PERIOD))
         poses = [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
                       _slerp(here.orientation, target.orientation, k / count)) for k in range(1, count + 1)]
-        error = self.tracking_error
         self._follow(poses)
-        self.tracking_error = error
 
     def _transit(self, target: Pose) -> None:
         """Move the hand to ``target`` over the safe height: up, across, down."""

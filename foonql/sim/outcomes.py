@@ -15,11 +15,19 @@ and on while it moves, up to 1.5 s).
   more;
 - sprinkle: the same fraction, of the pieces that left the shaker (a
   shaker tilted about 70 degrees, as demonstrated, does not empty: what
-  is shaken out must land in the target); at least one must leave;
+  is shaken out must land in the target), and at least
+  :data:`MIN_SPRINKLED` pieces in the target;
 - stir, mix: the tool tip stayed inside the container (over the part of the
-  motion it spent below the rim) and moved at least :data:`MIN_STIR_PATH`;
+  motion it spent below the rim) and moved at least :data:`MIN_STIR_PATH`
+  there, and the contents moved: the median displacement of the pieces
+  that were in the container, in its frame, is at least
+  :data:`MIN_CONTENTS_MOTION` (an empty container fails);
 - scoop: at least :data:`MIN_SCOOPED` spheres carried in the spoon's bowl
   once it was lifted out.
+
+Every executed step is also held to :data:`PATH_TOLERANCE`: a hand that
+strays further from its planned path fails the step with its figure
+(:func:`check_path`). A failed outcome names its ``cause``.
 """
 
 from __future__ import annotations
@@ -32,23 +40,39 @@ import pybullet as pb
 from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
+from foonql.sim.shapes import ShapeSpec
 from foonql.sim.skills import support_height
 
 __all__ = [
     "POUR_SUCCESS",
+    "PATH_TOLERANCE",
+    "MIN_SPRINKLED",
+    "MIN_CONTENTS_MOTION",
     "MIN_STIR_PATH",
     "MIN_SCOOPED",
     "STILL_SPEED",
     "Outcome",
+    "check_path",
+    "path_error",
     "check_placed",
     "check_poured",
     "check_stirred",
     "check_scooped",
+    "piece_positions",
     "to_local",
 ]
 
 POUR_SUCCESS = 0.8
 """Fraction of the poured pieces that must end in the target."""
+
+MIN_SPRINKLED = 3
+"""Pieces a sprinkle must put in the target (besides the fraction of what left the shaker)."""
+
+MIN_CONTENTS_MOTION = 0.01
+"""Median displacement (m) of a stirred container's pieces, in its frame, for a stir or mix to count."""
+
+PATH_TOLERANCE = 0.05
+"""Metres the hand may stray from its planned path during a FOON motion before the step fails."""
 
 MIN_STIR_PATH = 0.1
 """Metres the tool tip must travel inside the container."""
@@ -67,6 +91,13 @@ class Outcome:
 
     done: bool
     measurements: dict[str, float | int | bool] = field(default_factory=dict)
+    cause: str | None = None
+    """Why it is not done (None when it is)."""
+
+    @classmethod
+    def judged(cls, done: bool, measurements: dict, cause: str) -> Outcome:
+        """Done, or failed for ``cause``."""
+        return cls(done, measurements, None if done else cause)
 
 
 def to_local(frame: Pose, points: np.ndarray) -> np.ndarray:
@@ -78,8 +109,11 @@ def to_local(frame: Pose, points: np.ndarray) -> np.ndarray:
 
 def _inside(scene: KitchenScene, holder: str, points: np.ndarray, margin: float) -> np.ndarray:
     """Which of ``points`` (N, 3) lie inside the container ``holder`` (within ``margin`` over its rim)."""
-    spec = scene.objects[holder].spec
-    local = to_local(scene.pose(holder), points)
+    return _inside_local(scene.objects[holder].spec, to_local(scene.pose(holder), points), margin)
+
+
+def _inside_local(spec: ShapeSpec, local: np.ndarray, margin: float) -> np.ndarray:
+    """Which of ``local`` (N, 3), in a container's frame, lie inside it (within ``margin`` over its rim)."""
     radial = np.hypot(local[:, 0], local[:, 1])
     return (radial <= inner_radius(spec)) & (local[:, 2] >= -0.005) & (local[:, 2] <= spec.extent[2] + margin)
 
@@ -96,8 +130,9 @@ def check_placed(scene: KitchenScene, name: str, target: str) -> Outcome:
     touching = bool(pb.getContactPoints(body, scene.objects[target].body, physicsClientId=scene.client))
     reach = inner_radius(spec) if spec.kind in ("round_container", "box_container") else spec.footprint_radius
     done = offset <= reach and -0.01 <= height <= _STACK_HEIGHT and speed <= STILL_SPEED
-    return Outcome(done, {"offset_m": round(offset, 4), "height_above_support_m": round(height, 4),
-                          "speed_m_s": round(speed, 4), "touching_target": touching})
+    return Outcome.judged(done, {"offset_m": round(offset, 4), "height_above_support_m": round(height, 4),
+                                 "speed_m_s": round(speed, 4), "touching_target": touching},
+                          "the object does not rest on the target")
 
 
 def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, source: str,
@@ -105,33 +140,94 @@ def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, so
     """What fraction of the pieces of ``contents`` ended in ``target`` (and how many stayed in ``source``)?
 
     With ``released_only`` (a sprinkle) the fraction is of the pieces that
-    left ``source``, and at least one must have.
+    left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
     """
-    points = np.concatenate([
-        scene.sphere_positions(name) if scene.objects[name].body is None
-        else np.array([scene.pose(name).position]) for name in contents])
+    points = piece_positions(scene, contents)
     in_source = _inside(scene, source, points, margin=0.02)
     inside = _inside(scene, target, points, margin=0.02) & ~in_source
     left = int(in_source.sum())
     released = len(points) - left if released_only else len(points)
     fraction = float(inside.sum() / released) if released else 0.0
-    return Outcome(fraction >= POUR_SUCCESS, {"fraction_in_target": round(fraction, 3), "pieces": int(len(points)),
-                                              "in_target": int(inside.sum()), "left_in_source": left})
+    figures = {"fraction_in_target": round(fraction, 3), "pieces": int(len(points)),
+               "in_target": int(inside.sum()), "left_in_source": left}
+    if released_only and inside.sum() < MIN_SPRINKLED:
+        return Outcome(False, figures, f"fewer than {MIN_SPRINKLED} pieces landed in the target")
+    return Outcome.judged(fraction >= POUR_SUCCESS, figures,
+                          f"under {POUR_SUCCESS:.0%} of the pieces landed in the target")
 
 
-def check_stirred(scene: KitchenScene, target: str, local: np.ndarray) -> Outcome:
-    """Did the tool tip, sampled as ``local`` (N, 3) in ``target``'s frame during the motion, stir inside?"""
+def piece_positions(scene: KitchenScene, contents: tuple[str, ...]) -> np.ndarray:
+    """The positions (N, 3) of the pieces of ``contents``: each sphere of a pourable, each loose body."""
+    return np.concatenate([scene.sphere_positions(name) if scene.objects[name].body is None
+                           else np.array([scene.pose(name).position]) for name in contents]
+                          or [np.zeros((0, 3))])
+
+
+def path_error(planned: np.ndarray, reached: np.ndarray) -> float:
+    """How far (m) the reached positions (N, 3) stray from the planned path (M, 3) at worst.
+
+    Each reached position is measured to its nearest segment of the planned
+    polyline, so a hand that follows the path late (position control lags on
+    fast motions) is not counted as off it.
+    """
+    if not len(planned) or not len(reached):
+        return 0.0
+    if len(planned) == 1:
+        return float(np.linalg.norm(reached - planned[0], axis=1).max())
+    start, step = planned[:-1], np.diff(planned, axis=0)
+    length = np.maximum((step ** 2).sum(axis=1), 1e-12)
+    worst = 0.0
+    for chunk in np.array_split(reached, max(1, len(reached) // 256)):
+        along = np.clip(((chunk[:, None, :] - start[None]) * step[None]).sum(axis=2) / length, 0.0, 1.0)
+        nearest = start[None] + along[:, :, None] * step[None]
+        worst = max(worst, float(np.linalg.norm(chunk[:, None, :] - nearest, axis=2).min(axis=1).max()))
+    return worst
+
+
+def check_path(planned: np.ndarray, reached: np.ndarray) -> Outcome:
+    """Did the hand, at ``reached`` (N, 3) during the FOON motion, keep within :data:`PATH_TOLERANCE` of ``planned``?
+
+    Reports ``path_error_m`` (:func:`path_error`, the checked figure) and
+    ``tracking_error_m``, the largest distance between a commanded position
+    and the one reached at the same sample (the controller's lag).
+    """
+    error = path_error(planned, reached)
+    lag = float(np.linalg.norm(reached - planned, axis=1).max()) if len(planned) else 0.0
+    return Outcome.judged(error <= PATH_TOLERANCE, {"path_error_m": round(error, 4), "tracking_error_m": round(lag, 4)},
+                          f"the hand strayed {error:.3f} m from its path (tolerance {PATH_TOLERANCE} m)")
+
+
+def check_stirred(scene: KitchenScene, target: str, local: np.ndarray, before: np.ndarray,
+                  after: np.ndarray) -> Outcome:
+    """Did the tool stir inside ``target``, and did its contents move?
+
+    ``local`` (N, 3) is the tool tip sampled in ``target``'s frame during the
+    motion; ``before`` and ``after`` (M, 3) are the contents' pieces in that
+    frame before and after it. Only the pieces inside the container before
+    count (none: it is empty, which fails); the check is on their median
+    displacement.
+    """
     spec = scene.objects[target].spec
+    held = _inside_local(spec, before, margin=0.02)
+    before, after = before[held], after[held]
+    moved = float(np.median(np.linalg.norm(after - before, axis=1))) if len(before) else 0.0
+    figures = {"pieces": int(len(before)), "contents_moved_m": round(moved, 4)}
     below_rim = np.flatnonzero(local[:, 2] <= spec.extent[2])
     if len(below_rim) == 0:
-        return Outcome(False, {"samples_below_rim": 0, "fraction_inside": 0.0, "path_inside_m": 0.0})
+        return Outcome(False, {"samples_below_rim": 0, "fraction_inside": 0.0, "path_inside_m": 0.0, **figures},
+                       "the tool never went below the rim")
     dwell = local[below_rim[0]:below_rim[-1] + 1]
     inside = np.hypot(dwell[:, 0], dwell[:, 1]) <= inner_radius(spec)
     path = float(np.linalg.norm(np.diff(dwell, axis=0), axis=1).sum())
     fraction = float(inside.mean())
-    return Outcome(fraction >= 0.95 and path >= MIN_STIR_PATH,
-                   {"samples_below_rim": int(len(dwell)), "fraction_inside": round(fraction, 3),
-                    "path_inside_m": round(path, 3)})
+    figures = {"samples_below_rim": int(len(dwell)), "fraction_inside": round(fraction, 3),
+               "path_inside_m": round(path, 3), **figures}
+    if fraction < 0.95 or path < MIN_STIR_PATH:
+        return Outcome(False, figures, "the tool left the container or hardly moved in it")
+    if not len(before):
+        return Outcome(False, figures, "the container is empty: nothing to stir")
+    return Outcome.judged(moved >= MIN_CONTENTS_MOTION, figures,
+                          f"the contents moved under {MIN_CONTENTS_MOTION} m")
 
 
 def check_scooped(scene: KitchenScene, tool: str, contents: tuple[str, ...]) -> Outcome:
@@ -144,4 +240,5 @@ def check_scooped(scene: KitchenScene, tool: str, contents: tuple[str, ...]) -> 
     carried = (np.abs(local[:, 0]) <= half_x) & (np.abs(local[:, 1]) <= half_y) & \
         (local[:, 2] >= 0.0) & (local[:, 2] <= height + 0.02)
     count = int(carried.sum())
-    return Outcome(count >= MIN_SCOOPED, {"spheres_carried": count, "spheres": int(len(points))})
+    return Outcome.judged(count >= MIN_SCOOPED, {"spheres_carried": count, "spheres": int(len(points))},
+                          f"the spoon carries fewer than {MIN_SCOOPED} spheres")

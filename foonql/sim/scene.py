@@ -23,7 +23,6 @@ from foonql.sim.shapes import ShapeSpec, ShapeTable, load_shape_table
 __all__ = ["SceneObject", "KitchenScene", "TABLE_HALF_EXTENTS"]
 
 TABLE_HALF_EXTENTS = (1.2, 1.2, 0.03)
-_DYNAMIC_FILTER = (1, -1)
 
 
 @dataclass(slots=True)
@@ -147,7 +146,8 @@ class KitchenScene:
         spheres = tuple(spheres) if isinstance(spheres, (list, tuple)) else (spheres,)
         for sphere in spheres:
             pb.changeDynamics(sphere, -1, lateralFriction=spec.friction, rollingFriction=0.0001,
-                              spinningFriction=0.0001, restitution=0.0, physicsClientId=self.client)
+                              spinningFriction=0.0001, restitution=0.0,
+                              activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
         obj = SceneObject(self._unique_name(label), label, spec, spheres=spheres, container=container)
         self.objects[obj.name] = obj
         holder.contents.append(obj.name)
@@ -185,22 +185,18 @@ class KitchenScene:
         obj = self.objects[name]
         return obj.spheres if obj.body is None else (obj.body,)
 
-    def hold_still(self, names: set[str]) -> None:
-        """Make the bodies of ``names`` static and every other object dynamic again.
+    def sleep(self, names: set[str], below: float = 0.01) -> None:
+        """Wake every object outside ``names``; put those in ``names`` that move slower than ``below`` (m/s) to sleep.
 
-        Objects a step does not involve are held still while it runs and
-        collide with nothing (there is no collision-aware path planning):
-        their contacts cost nothing, and neither the arm nor what it carries
-        can knock them over or be thrown off its path by them.
+        A sleeping body costs the physics nothing until something touches
+        it: then it wakes and collides as usual (a knock moves it), so this
+        hides nothing. Bodies left awake fall asleep by themselves once still.
         """
-        for name, obj in self.objects.items():
-            still = name in names
+        for name in self.objects:
             for body in self.bodies(name):
-                if still:
-                    pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
-                pb.changeDynamics(body, -1, mass=0.0 if still else obj.spec.mass, physicsClientId=self.client)
-                group, mask = (0, 0) if still else _DYNAMIC_FILTER
-                pb.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=self.client)
+                speed = np.linalg.norm(pb.getBaseVelocity(body, physicsClientId=self.client)[0])
+                state = pb.ACTIVATION_STATE_SLEEP if name in names and speed < below else pb.ACTIVATION_STATE_WAKE_UP
+                pb.changeDynamics(body, -1, activationState=state, physicsClientId=self.client)
 
     @property
     def sim_time(self) -> float:

@@ -39,7 +39,7 @@ from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
-__all__ = ["SIDE_GRASP", "TOOL_ELEVATION", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
+__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
@@ -48,10 +48,14 @@ SIDE_GRASP = ("pour", "sprinkle")
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
 LIP_CLEARANCE = {"pour": 0.03, "sprinkle": -0.02}
+SPRINKLE_TILT = 1.9
+"""The shaker's tilt (rad, past horizontal) while it shakes: the demonstrations' 1.2 rad keeps an open shaker's grains in."""
 STIR_MARGIN = 0.012
 """Metres a stirring tool's tip keeps from the container's wall (at least where the model would come closer)."""
 STIR_POINTS = 9
 """How many samples of a stir's or mix's path below the rim are constrained to the container's opening."""
+STIR_LEAD_IN = 0.1
+"""Fraction of a stir's or mix's samples left free at its start, to go down from over the rim into the container."""
 SCOOP_DEPTH = 0.003
 """Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
 
@@ -119,8 +123,9 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     """The key-time constraints ``{t: {degree: value}}`` (1-based t) of one step.
 
     The degrees are ``"x"``, ``"y"``, ``"z"`` (positions in metres; pour and
-    sprinkle constrain x and y at one time and z at another) and, for scoop,
-    ``"theta"`` (the bowl's tilt, rad).
+    sprinkle constrain x and y at one time and z at another) and, for scoop
+    and sprinkle, ``"theta"`` (the bowl's tilt; the shaker's, held at
+    :data:`SPRINKLE_TILT` while it shakes, rad).
 
     Parameters
     ----------
@@ -154,6 +159,9 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
         goal[2] = base + 0.015 if stack_top is None or stack_top <= base else stack_top
     else:
         goal[2] = rim + LIP_CLEARANCE[skill]
+    if skill == "sprinkle":
+        first = first.copy()
+        first[:, 4] *= SPRINKLE_TILT / max(float(first[:, 4].max()), 1e-6)
     t = _key_time(skill, first)
     shifted = first[t, :3] + goal - _key_point(skill, first, t, moved)
     if skill not in ("pour", "sprinkle"):
@@ -163,6 +171,10 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     xy = first[at, :2] + goal[:2] - _key_point(skill, first, at, moved)[:2]
     constraints = {at + 1: dict(zip(_DEGREES[:2], xy.tolist()))}
     constraints.setdefault(t + 1, {})["z"] = float(shifted[2])
+    if skill == "sprinkle":
+        held = np.flatnonzero(first[:, 4] >= 0.9 * SPRINKLE_TILT)
+        for k in (held[0], held[-1]):
+            constraints.setdefault(int(k) + 1, {})["theta"] = SPRINKLE_TILT
     return constraints
 
 
@@ -174,11 +186,14 @@ def _stir_constraints(first: np.ndarray, target: ShapeSpec, goal: np.ndarray,
     are then below the rim keep their heights about it, and their horizontal
     offsets from it are scaled down (never up) to lie within the container's
     inner radius less :data:`STIR_MARGIN`; :data:`STIR_POINTS` of them, evenly
-    spaced, are constrained.
+    spaced, are constrained, none in the first :data:`STIR_LEAD_IN` of the
+    motion (the demonstrations start 2 cm over their dwell, the tool 12 cm
+    over the rim: constraining the start would make the tool jump down).
     """
     dwell = first[:, 2] <= first[:, 2].min() + 0.01
     centroid = first[dwell, :3].mean(axis=0)
     inside = np.flatnonzero(first[:, 2] - centroid[2] <= rim - goal[2])
+    inside = inside[inside >= len(first) * STIR_LEAD_IN]
     offsets = first[inside, :3] - centroid
     spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
     scale = min(1.0, max(0.0, inner_radius(target) - STIR_MARGIN) / spread) if spread > 0 else 1.0

@@ -10,7 +10,7 @@ from foonql.errors import MotionError
 from foonql.formats import read_foon
 from foonql.motion import generate_motion
 from foonql.sim import executor, simulate_task_sequence, write_report
-from foonql.sim.outcomes import MIN_SCOOPED, MIN_STIR_PATH, POUR_SUCCESS
+from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SCOOPED, MIN_STIR_PATH, PATH_TOLERANCE, POUR_SUCCESS
 from foonql.sim.robot import PandaArm
 from foonql.sim.shapes import UnknownShapeWarning
 
@@ -65,7 +65,6 @@ def test_target_moved_out_of_reach_fails_with_its_measured_fraction(recipes_dir,
     (step,) = run.steps
     assert step.status == "failed"
     assert step.measurements["fraction_in_target"] < POUR_SUCCESS
-    assert step.measurements["tracking_error_m"] > 0.1
     report = json.loads(write_report([run], tmp_path / "report.json").read_text())
     (entry,) = report["runs"][0]["steps"]
     assert set(entry) >= {"motion", "objects", "status", "measurements", "sim_time"}
@@ -118,7 +117,7 @@ def test_a_step_whose_motion_generation_raises_is_not_simulated_and_the_run_goes
     assert broken.sim_time > 0
     assert sliced.status == "not simulated" and "chop" in sliced.reason
     assert placed.status == "done", placed.measurements
-    assert placed.measurements["tracking_error_m"] < 0.05
+    assert placed.measurements["path_error_m"] < PATH_TOLERANCE
     assert after_first and all(after_first.values()), after_first  # the arm collides with every body again
 
 
@@ -138,3 +137,5 @@ def test_spoon_stirs_the_lemonade_inside_the_pitcher(recipes_dir):
     assert step.skill == "stir" and step.status == "done"
     assert step.measurements["fraction_inside"] >= 0.95
     assert step.measurements["path_inside_m"] >= MIN_STIR_PATH
+    assert step.measurements["contents_moved_m"] >= MIN_CONTENTS_MOTION
+    assert step.measurements["path_error_m"] <= PATH_TOLERANCE

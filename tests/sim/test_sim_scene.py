@@ -1,4 +1,4 @@
-"""The kitchen scene: DIRECT client, containers that hold their spheres, held-still bodies, frames."""
+"""The kitchen scene: DIRECT client, containers that hold their spheres, sleeping bodies that wake, frames."""
 
 from __future__ import annotations
 
@@ -34,16 +34,17 @@ def test_spheres_settle_inside_their_container(container, contents):
         assert np.all((local[:, 2] > 0) & (local[:, 2] < holder.spec.height))
 
 
-def test_held_still_bodies_do_not_fall_and_fall_once_released():
+def test_a_sleeping_body_wakes_and_moves_when_something_hits_it():
     with KitchenScene() as scene:
         cup = scene.add_object("cup", (0.5, 0.2))
-        pb.resetBasePositionAndOrientation(cup.body, (0.5, 0.2, 0.3), (0, 0, 0, 1), physicsClientId=scene.client)
-        scene.hold_still({cup.name})
-        scene.settle(0.5)
-        assert scene.pose(cup.name).position[2] == pytest.approx(0.3, abs=1e-6)
-        scene.hold_still(set())
+        scene.settle(0.3)
+        scene.sleep({cup.name})
+        start = scene.pose(cup.name).position
+        shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.03] * 3, physicsClientId=scene.client)
+        box = pb.createMultiBody(1.0, shape, -1, [0.5, 0.0, 0.05], physicsClientId=scene.client)
+        pb.resetBaseVelocity(box, [0, 3, 0], physicsClientId=scene.client)
         scene.settle(1.0)
-        assert scene.pose(cup.name).position[2] == pytest.approx(0.0, abs=0.005)
+        assert scene.pose(cup.name).position[1] - start[1] > 0.05
 
 
 def test_frames_are_png_files_from_the_software_renderer(tmp_path):

@@ -1,0 +1,101 @@
+"""The outcome checks prove the effect: hollow executions fail (empty bowl stirred, a sprinkle of one grain,
+a hand off its path), and bodies outside a step collide."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from foonql.formats import parse_foon
+from foonql.sim import executor, simulate_task_sequence
+from foonql.sim.outcomes import MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
+from foonql.sim.robot import Pose
+from foonql.sim.scene import KitchenScene
+
+STIR_EMPTY_BOWL = """//
+O416\tspoon\t1
+S16\tclean
+O13\tbowl\t0
+S41\tempty
+M60\tstir\t0:00\t0:05
+O13\tbowl\t0
+S41\tempty
+//
+"""
+
+POUR_PAST_A_CUP = """//
+O337\tpitcher\t1
+S23\tcontains\t{water}
+O475\twater\t1
+S65\tin\t[pitcher]
+O152\tdrinking glass\t0
+S41\tempty
+O1\tcup\t0
+S41\tempty
+M54\tpour\t0:13\t0:18
+O152\tdrinking glass\t0
+S23\tcontains\t{water}
+O475\twater\t1
+S65\tin\t[drinking glass]
+//
+"""
+
+
+def test_path_error_is_the_distance_off_the_path_not_the_lag_along_it():
+    planned = np.column_stack([np.linspace(0, 0.5, 51), np.zeros(51), np.zeros(51)])
+    late = planned - [0.05, 0.0, 0.0]  # 5 cm behind, on the path
+    assert path_error(planned, np.clip(late, 0, None)) == pytest.approx(0.0)
+    off = planned + [0.0, PATH_TOLERANCE + 0.01, 0.0]
+    outcome = check_path(planned, off)
+    assert not outcome.done
+    assert outcome.measurements["path_error_m"] == pytest.approx(PATH_TOLERANCE + 0.01)
+    assert f"{PATH_TOLERANCE + 0.01:.3f} m" in outcome.cause
+    assert check_path(planned, planned + [0.0, 0.01, 0.0]).done
+
+
+@pytest.mark.sim
+def test_stirring_an_empty_bowl_fails():
+    (step,) = simulate_task_sequence(list(parse_foon(STIR_EMPTY_BOWL).units)).steps
+    assert step.skill == "stir" and step.status == "failed", step
+    assert step.measurements["pieces"] == 0
+    assert step.measurements["fraction_inside"] >= 0.95  # the tool did stir inside: only the contents are missing
+    assert "empty" in step.reason
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("landed, done", [(MIN_SPRINKLED - 1, False), (MIN_SPRINKLED + 1, True)])
+def test_a_sprinkle_needs_a_minimum_count_in_the_target(landed, done):
+    with KitchenScene() as scene:
+        shaker = scene.add_object("shaker", (0.45, 0.2))
+        bowl = scene.add_object("bowl", (0.45, -0.1))
+        salt = scene.add_contents("salt", shaker.name)
+        for k, sphere in enumerate(salt.spheres[:landed]):
+            spot = scene.pose(bowl.name).compose(Pose((0.02 * (k % 3 - 1), 0.02 * (k // 3), 0.03))).position
+            pb.resetBasePositionAndOrientation(sphere, spot, (0, 0, 0, 1), physicsClientId=scene.client)
+        scene.settle(0.5)
+        outcome = check_poured(scene, (salt.name,), bowl.name, shaker.name, released_only=True)
+    assert outcome.measurements["in_target"] == landed
+    assert outcome.measurements["fraction_in_target"] == 1.0  # all that left landed: the count decides
+    assert outcome.done is done
+    assert (outcome.cause is None) is done
+
+
+@pytest.mark.sim
+def test_a_body_outside_the_step_is_knocked_by_the_carried_pitcher(monkeypatch):
+    moved = []
+    run = executor.StepExecutor._run
+
+    def measuring(self, staged, start):
+        before = self.scene.pose("cup").position
+        result = run(self, staged, start)
+        moved.append(math.dist(before, self.scene.pose("cup").position))
+        return result
+
+    monkeypatch.setattr(executor.StepExecutor, "_run", measuring)
+    positions = {"pitcher": (0.45, 0.22), "drinking glass": (0.45, -0.05), "cup": (0.40, 0.14)}
+    (step,) = simulate_task_sequence(list(parse_foon(POUR_PAST_A_CUP).units), positions=positions).steps
+    assert step.objects == ("pitcher", "water", "drinking glass", "cup")
+    assert moved[0] > 0.02  # frozen, it would not have moved at all
