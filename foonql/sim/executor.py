@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pybullet as pb
@@ -33,6 +34,7 @@ from foonql.errors import FoonqlError
 from foonql.motion import MotionLibrary, generate_motion
 from foonql.motion.demonstrations import minimum_jerk
 from foonql.sim.bodies import grasp_offset
+from foonql.sim.cutting import MAX_CUTS, check_cut, cut_offsets, expected_pieces, split
 from foonql.sim.outcomes import (
     STILL_SPEED,
     Outcome,
@@ -47,10 +49,10 @@ from foonql.sim.outcomes import (
 from foonql.sim.report import StepResult
 from foonql.sim.robot import HOME_POSTURE, Pose
 from foonql.sim.scene import KitchenScene
-from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints
+from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
 
-__all__ = ["HAND_DOWN", "STEP_FAILURES", "TRANSIT_SPEED", "StepExecutor"]
+__all__ = ["HAND_DOWN", "REACH_TOLERANCE", "STEP_FAILURES", "TRANSIT_SPEED", "Grasp", "StepExecutor"]
 
 HAND_DOWN = tuple(pb.getQuaternionFromEuler((math.pi, 0.0, 0.0)))
 """The hand's orientation, in the object's frame, for a grasp from above."""
@@ -76,12 +78,47 @@ _SAFE_HEIGHT = 0.3
 _APPROACH = 0.08
 _LONGEST_TRANSIT = 1.5
 _LOWEST = -0.05
-_TOOL_SKILLS = ("stir", "mix", "scoop")
-_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01}
+_TOOL_SKILLS = ("stir", "mix", "scoop", "chop")
+_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01, "chop": 0.06}
 _GRASP_TOLERANCE = 0.03
 _HAND_TURN = -math.pi / 2
 _JOINT_SPEED = 1.0
 _LEAD_IN = 0.1
+_REACH_EVERY = 5
+_POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 180))
+_POUR_LIFT = 0.02
+_TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
+_ROUND = ("round_container", "cylinder", "sphere")
+REACH_TOLERANCE = 0.03
+"""Metres by which inverse kinematics may miss a key pose of a grasp before the grasp is rejected."""
+
+
+@dataclass(frozen=True, slots=True)
+class Grasp:
+    """A way to hold the moved body and where its motion starts.
+
+    ``start`` is the frame the body is grasped in, ``hand_in_frame`` the
+    hand in that frame, ``frame_in_body`` the motion's frame in the body;
+    ``lift``, when given, is where that frame is carried before the motion
+    starts (a tool over its container, a container to another side of its
+    target), else the motion starts where the body is.
+    """
+
+    start: Pose
+    hand_in_frame: Pose
+    frame_in_body: Pose
+    lift: Pose | None = None
+
+
+def _turned(orientation: tuple, turn: float) -> tuple:
+    """``orientation`` turned by ``turn`` rad about its own z axis (the hand's approach)."""
+    return tuple(pb.multiplyTransforms((0, 0, 0), orientation, (0, 0, 0),
+                                       pb.getQuaternionFromEuler((0.0, 0.0, turn)))[1])
+
+
+def _pose_of(sample: np.ndarray) -> Pose:
+    """The pose of one trajectory sample (x, y, z, phi, theta, psi)."""
+    return Pose(tuple(sample[:3]), tuple(pb.getQuaternionFromEuler(sample[3:6])))
 
 
 
@@ -92,7 +129,9 @@ def _tool_tilt(skill: str) -> Pose:
     stir and mix the handle points along the frame's -x, so the
     demonstrations' tilt about the frame's y (positive theta) raises it
     further, steep in the container; for scoop along +x, so the same tilt
-    levels the bowl as it comes up with its load.
+    levels the bowl as it comes up with its load. A knife stands on its
+    edge, its handle along -x: its strokes (which advance along y) cut
+    planes across the object.
     """
     elevation, turn = TOOL_ELEVATION[skill], (0.0 if skill == "scoop" else math.pi)
     return Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, -elevation, turn))))
@@ -148,6 +187,8 @@ class StepExecutor:
         if not isinstance(staged.task, SceneTask):
             return StepResult.not_simulated(staged, staged.task.reason)
         task = staged.task
+        if task.skill == "pick-and-place" and self.scene.objects[task.moved].pieces:
+            return self._place_pieces(staged, task, start)
         height = self.scene.pose(task.moved).position[2]
         if height < _LOWEST:
             return StepResult(motion, objects, "failed", {"height_m": round(height, 3)}, 0.0, task.skill,
@@ -155,7 +196,7 @@ class StepExecutor:
         self.planned.clear()
         self.reached.clear()
         self.scene.sleep(set(self.scene.objects) - {task.moved, task.target, *task.contents})
-        bodies = (self.scene.objects[task.target].body, self.scene.objects[task.moved].body)
+        bodies = (*self.scene.bodies(task.target), *self.scene.bodies(task.moved))
         for body in bodies:
             self.arm.set_collisions(body, False)
         try:
@@ -174,36 +215,139 @@ class StepExecutor:
         reason = outcome.cause or path.cause
         return StepResult(motion, objects, status, measurements, self.scene.sim_time - start, task.skill, reason)
 
-    def _grasp_frame(self, task: SceneTask, pose: Pose) -> tuple[Pose, Pose]:
-        """The frame the step's trajectory moves, and the hand's grasp in that frame.
+    def _place_pieces(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
+        """A pick-and-place of an object cut in pieces: each piece in turn; done when every one is."""
+        results = [self._run(replace(staged, task=replace(task, moved=piece)), self.scene.sim_time)
+                   for piece in self.scene.objects[task.moved].pieces]
+        placed = sum(result.status == "done" for result in results)
+        failed = next((result for result in results if result.status != "done"), None)
+        measurements = {"pieces": len(results), "pieces_placed": placed,
+                        "path_error_m": max(result.measurements.get("path_error_m", 0.0) for result in results)}
+        return StepResult(staged.unit.motion.motion_type, staged.objects, "done" if failed is None else "failed",
+                          measurements, self.scene.sim_time - start, task.skill,
+                          None if failed is None else f"piece {results.index(failed) + 1}: {failed.reason}")
+
+    def _grasps(self, task: SceneTask, pose: Pose) -> list[Grasp]:
+        """The grasps to try on the moved body at ``pose``, best first.
 
         Pour and sprinkle run in a task frame turned about the vertical so
         that its +x (the demonstrations' pouring direction) points from the
         container to the target; a round container is the same body in any
         such frame. The hand holds it on the frame's -y or +y wall, pointing
-        across it, so that the pour's tilt about y turns only the wrist: on
-        the wall from which the hand points most nearly away from the arm's
-        base. Other skills hold the body from above, in its own frame.
+        across it, so that the pour's tilt about y turns only the wrist:
+        first on the wall from which the hand points most nearly away from
+        the arm's base, then on the other; first where the container
+        stands, then lifted and carried round its target by each of
+        :data:`_POUR_TURNS` (the same distance from it) before the motion.
+        Other skills hold the body from above, the hand turned 0 or 180
+        degrees about its approach (a round body also 90 degrees either way):
+        a tool in its own frame, lifted over its container, its heading as it
+        lay, then turned by each of :data:`_TOOL_SWINGS`; anything else at
+        the top of its bounding box (:meth:`_upright`).
         """
         spec = self.scene.objects[task.moved].spec
         if task.skill not in SIDE_GRASP:
-            return pose, Pose(grasp_offset(spec, False), HAND_DOWN)
+            tool = task.skill in _TOOL_SKILLS
+            frame_in_body = _tool_tilt(task.skill).inverse() if tool else Pose((0.0, 0.0, 0.0))
+            turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if spec.kind in _ROUND else (0.0, math.pi)
+            if not tool:
+                frame, height = self._upright(task.moved)
+                return [Grasp(frame, Pose((0.0, 0.0, height), _turned(HAND_DOWN, turn)), pose.inverse().compose(frame))
+                        for turn in turns]
+            hands = [Pose(grasp_offset(spec, False), _turned(HAND_DOWN, turn)) for turn in turns]
+            held = pose.compose(frame_in_body)
+            return [Grasp(pose, hand, frame_in_body, self._lifted(task, held, swing))
+                    for swing in _TOOL_SWINGS for hand in hands]
         target = self.scene.pose(task.target).position
-        heading = math.atan2(target[1] - pose.position[1], target[0] - pose.position[0])
-        frame = Pose(pose.position, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+        away = (pose.position[0] - target[0], pose.position[1] - target[1])
+        bearing, distance = math.atan2(away[1], away[0]), math.hypot(*away)
         outwards = math.atan2(pose.position[1], pose.position[0])
-        wall = -1 if math.cos(heading + math.pi / 2 - outwards) >= 0.0 else 1
-        x, y, z = grasp_offset(spec, True)
-        return frame, Pose((x, -wall * y, z), _hand_across(wall))
+        grasps = []
+        for turn in _POUR_TURNS:
+            side = bearing + turn
+            spot = (target[0] + distance * math.cos(side), target[1] + distance * math.sin(side),
+                    pose.position[2] + (0.0 if turn == 0.0 else _POUR_LIFT))
+            heading = side + math.pi
+            frame = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+            here = Pose(pose.position, frame.orientation)
+            first = -1 if math.cos(heading + math.pi / 2 - outwards) >= 0.0 else 1
+            x, y, z = grasp_offset(spec, True)
+            grasps += [Grasp(here, Pose((x, -wall * y, z), _hand_across(wall)), pose.inverse().compose(here),
+                             None if turn == 0.0 else frame) for wall in (first, -first)]
+        return grasps
+
+    def _upright(self, name: str) -> tuple[Pose, float]:
+        """A level frame at the bottom centre of body ``name``'s bounding box, turned as the body is, and its height.
+
+        A body is grasped from above at its top in this frame, also when it
+        has fallen over (a slice of tomato lying flat).
+        """
+        low, high = pb.getAABB(self.scene.objects[name].body, physicsClientId=self.scene.client)
+        yaw = pb.getEulerFromQuaternion(self.scene.pose(name).orientation)[2]
+        frame = Pose(((low[0] + high[0]) / 2, (low[1] + high[1]) / 2, low[2]),
+                     tuple(pb.getQuaternionFromEuler((0.0, 0.0, yaw))))
+        return frame, high[2] - low[2]
+
+    def _key_poses(self, motion: str, task: SceneTask, grasp: Grasp) -> list[Pose]:
+        """The hand poses a step with ``grasp`` must reach: over the grasp, at it, the tool's lift, the motion.
+
+        The motion is generated as it will be once the body is held (from
+        the pose the grasp predicts) and sampled every :data:`_REACH_EVERY`
+        samples and at its end.
+        """
+        hand = grasp.start.compose(grasp.hand_in_frame)
+        held = grasp.start.compose(grasp.frame_in_body) if task.skill in _TOOL_SKILLS else grasp.start
+        to_hand = held.inverse().compose(hand)
+        poses = [hand.compose(Pose((0.0, 0.0, -_APPROACH))), hand]
+        if grasp.lift is not None:
+            held = grasp.lift
+            poses.append(held.compose(to_hand))
+        path = self._trajectory(motion, task, held)
+        samples = [*range(0, len(path), _REACH_EVERY), len(path) - 1]
+        return poses + [_pose_of(path[k]).compose(to_hand) for k in samples]
+
+    def _choose_grasp(self, motion: str, task: SceneTask, pose: Pose) -> tuple[Grasp, dict] | Outcome:
+        """The first grasp whose key poses the arm reaches (by inverse kinematics), with its worst miss and rank.
+
+        When none does the step fails before the arm moves, with the best
+        grasp's miss: a pose that failed the check is never driven.
+        """
+        best = (math.inf, 0, 0)
+        grasps = self._grasps(task, pose)
+        for tried, grasp in enumerate(grasps, 1):
+            poses = self._key_poses(motion, task, grasp)
+            miss, where = self.arm.reach(poses)
+            if miss <= REACH_TOLERANCE:
+                return grasp, {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
+            best = min(best, (miss, where, len(poses)))
+        miss, where, count = best
+        stage = ("over the grasp", "the grasp", "the lift")[where] if where < 2 + (grasps[0].lift is not None) \
+            else f"the motion ({where} of {count} key poses)"
+        return Outcome(False, {"reach_miss_m": round(miss, 4), "grasps_tried": len(grasps)},
+                       f"out of reach: no grasp of {len(grasps)} reaches every key pose, the best misses "
+                       f"{stage} by {miss:.3f} m (tolerance {REACH_TOLERANCE} m)")
+
+    def _lifted(self, task: SceneTask, held: Pose, swing: float = 0.0) -> Pose:
+        """Where a tool's frame ``held`` is lifted to before its motion: level, over the target's rim.
+
+        Its heading is the tool's as it lay, turned by ``swing`` (rad) about the vertical.
+        """
+        target = self.scene.pose(task.target).position
+        above = (target[0], target[1], target[2] + self.scene.objects[task.target].spec.extent[2]
+                 + _TOOL_LIFT[task.skill])
+        heading = pb.getEulerFromQuaternion(held.orientation)[2] + swing
+        return Pose(above, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
 
     def _execute(self, motion: str, task: SceneTask) -> Outcome:
         scene, arm = self.scene, self.arm
         moved = scene.objects[task.moved]
         body_pose = scene.pose(task.moved)
-        start, hand_in_frame = self._grasp_frame(task, body_pose)
-        tool = task.skill in _TOOL_SKILLS
-        frame_in_body = _tool_tilt(task.skill).inverse() if tool else body_pose.inverse().compose(start)
-        grasp = start.compose(hand_in_frame)
+        choice = self._choose_grasp(motion, task, body_pose)
+        if isinstance(choice, Outcome):
+            return choice
+        grasp_choice, reach = choice
+        frame_in_body = grasp_choice.frame_in_body
+        grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
         above = grasp.compose(Pose((0.0, 0.0, -_APPROACH)))
         self._move_joints(self.arm.solve_from_home(above)[0])
         self._line(grasp)
@@ -215,19 +359,46 @@ class StepExecutor:
         scene.settle(0.1)
         held = scene.pose(task.moved).compose(frame_in_body)
         to_hand = held.inverse().compose(arm.hand_pose())
-        if tool:
-            target = scene.pose(task.target).position
-            above = (target[0], target[1], target[2] + scene.objects[task.target].spec.extent[2]
-                     + _TOOL_LIFT[task.skill])
-            level = pb.getQuaternionFromEuler((0.0, 0.0, pb.getEulerFromQuaternion(held.orientation)[2]))
-            self._transit(Pose(above, tuple(level)).compose(to_hand))
+        if grasp_choice.lift is not None:
+            self._transit(grasp_choice.lift.compose(to_hand))
             held = scene.pose(task.moved).compose(frame_in_body)
             to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
         stirring = task.skill in ("stir", "mix")
         before = self._contents_in(task) if stirring else None
-        tips = self._follow([Pose(tuple(v[:3]), tuple(pb.getQuaternionFromEuler(v[3:6]))).compose(to_hand)
-                             for v in path], task.moved, task.target, record=True)
+        cutting = task.skill == "chop"
+        if cutting:
+            self._pass_through(task, False)
+        tips = self._follow([_pose_of(v).compose(to_hand) for v in path], task.moved,
+                            None if cutting else task.target, record=True)
+        outcome = self._outcome(task, tips, before, body_pose.compose(frame_in_body).compose(to_hand),
+                                pb.getEulerFromQuaternion(held.orientation)[2])
+        return Outcome(outcome.done, {**outcome.measurements, **reach}, outcome.cause)
+
+    def _pass_through(self, task: SceneTask, collide: bool) -> None:
+        """Let the held knife pass through the bodies of the object it cuts (or collide with them again)."""
+        knife = self.scene.objects[task.moved].body
+        for body in self.scene.bodies(task.target):
+            pb.setCollisionFilterPair(knife, body, -1, -1, int(collide), physicsClientId=self.scene.client)
+
+    def _cut(self, task: SceneTask, tips: np.ndarray, heading: float) -> Outcome:
+        """Where the knife's strokes (its frame at ``tips``, world) went through the object: split it, count the pieces."""
+        expected = expected_pieces(task.states_of(self.scene.objects[task.target].label))
+        edges = tips  # a knife's frame is at the middle of its edge
+        normal = np.array([-math.sin(heading), math.cos(heading), 0.0])
+        offsets = cut_offsets(self.scene, task.target, edges, normal, 1 if expected == 2 else MAX_CUTS)
+        self._pass_through(task, True)
+        pieces = split(self.scene, task.target, offsets, normal) if offsets else len(self.scene.bodies(task.target))
+        return check_cut(pieces, expected, offsets)
+
+    def _outcome(self, task: SceneTask, tips: np.ndarray, before: np.ndarray | None, put_back: Pose,
+                 heading: float) -> Outcome:
+        """Finish the step (let go, or put the container or tool back at ``put_back``) and check its outcome.
+
+        ``tips`` are the moved body's positions during the motion (in the
+        target's frame; in the world for a cut, whose knife had ``heading``).
+        """
+        scene = self.scene
         if task.skill == "pick-and-place":
             self._let_go()
             self.placed[task.target] = self.placed.get(task.target, 0) + 1
@@ -235,12 +406,14 @@ class StepExecutor:
             return check_placed(scene, task.moved, task.target)
         if task.skill == "scoop":
             outcome = check_scooped(scene, task.moved, task.contents)
-        elif stirring:
+        elif task.skill == "chop":
+            outcome = self._cut(task, tips, heading)
+        elif before is not None:
             outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:
             scene.settle(0.6)
             outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle")
-        self._transit(body_pose.compose(frame_in_body).compose(to_hand))
+        self._transit(put_back)
         self._let_go()
         scene.settle(0.3)
         return outcome
@@ -267,6 +440,8 @@ class StepExecutor:
                                to_task.compose(self.scene.pose(task.target)), self.placed.get(task.target, 0),
                                None if stack is None else stack - held.position[2])
         path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
+        if task.skill == "chop":  # the knife is lifted over the object: its approach is not needed
+            path = path[max(0, stroke_start(first) - round(len(path) * _LEAD_IN)):]
         lead = max(2, round(len(path) * _LEAD_IN))
         blend = 1.0 - minimum_jerk(np.linspace(0.0, 1.0, lead))
         path[:lead] += blend[:, None] * (np.array(list(start[1].values())) - path[0])

@@ -1,8 +1,9 @@
 """From a functional unit to what the arm does: the skill, the object moved, its target.
 
 A unit's motion label is resolved to a canonical motion type by the motion
-library (``put inside`` -> ``pick-and-place``); the kitchen knows how to
-execute six of them (:data:`SKILLS`). The object to move is the input with
+library (``put inside`` -> ``pick-and-place``, ``slice`` -> ``chop``); the
+kitchen knows how to execute seven of them (:data:`SKILLS`); a cut moves the
+knife (the moving utensil) through the passive ingredient. The object to move is the input with
 motion identifier 1 (``ObjectRef.moving``); the target is the container or
 surface the moved object ends ``in`` or ``on`` in the unit's outputs, else
 the passive input that is a container or surface. A unit that does not fit
@@ -19,7 +20,7 @@ from foonql.sim.shapes import ShapeTable
 
 __all__ = ["SKILLS", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
-SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop")
+SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop")
 """Canonical motion types the kitchen executes."""
 
 _RELATIONS = ("in", "on", "inside", "onto", "into", "on top of", "in between")
@@ -89,6 +90,8 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
         return _map_place(unit, moved, passive, shapes)
     if skill in ("pour", "sprinkle"):
         return _map_pour(unit, skill, moved, passive, shapes)
+    if skill == "chop":
+        return _map_cut(moved, passive, shapes)
     return _map_tool(skill, moved, passive, shapes)
 
 
@@ -128,6 +131,16 @@ def _map_pour(unit: FunctionalUnit, skill: str, moved: list[ObjectNode], passive
     if target is None:
         return Unmapped(f"no target container to {skill} into")
     return StepTask(skill, source, target, contents)
+
+
+def _map_cut(moved: list[ObjectNode], passive: list[ObjectNode], shapes: ShapeTable) -> StepTask | Unmapped:
+    knife = _first(moved, shapes, ("utensil",))
+    if knife is None:
+        return Unmapped("no utensil among the moved inputs to cut with")
+    item = _first(passive, shapes, ("ingredient",))
+    if item is None:
+        return Unmapped("no rigid ingredient among the inputs to cut")
+    return StepTask("chop", knife, item)
 
 
 def _map_tool(skill: str, moved: list[ObjectNode], passive: list[ObjectNode],

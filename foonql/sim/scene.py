@@ -31,7 +31,9 @@ class SceneObject:
 
     ``name`` is unique in the scene (``bread``, ``bread#2``); ``label`` is the
     FOON object label it stands for. Pourable contents have no ``body`` but
-    ``spheres``, and name the ``container`` they started in.
+    ``spheres``, and name the ``container`` they started in. An object cut
+    into pieces has no ``body`` either: its ``pieces`` name the objects of
+    its pieces, whose bodies are its ``spheres``.
     """
 
     name: str
@@ -41,6 +43,7 @@ class SceneObject:
     spheres: tuple[int, ...] = ()
     container: str | None = None
     contents: list[str] = field(default_factory=list)
+    pieces: tuple[str, ...] = ()
 
 
 class KitchenScene:
@@ -171,8 +174,17 @@ class KitchenScene:
         return centres
 
     def pose(self, name: str) -> Pose:
-        """The pose of the frame of the body called ``name`` (its bottom centre; a spoon's tip)."""
-        pos, orn = pb.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
+        """The pose of the frame of the body called ``name`` (its bottom centre; a spoon's tip).
+
+        A group of bodies (spheres, pieces) has the centre of their bounding
+        box's bottom face, unturned.
+        """
+        body = self.objects[name].body
+        if body is None:
+            boxes = [pb.getAABB(each, physicsClientId=self.client) for each in self.bodies(name)]
+            low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+            return Pose(((low[0] + high[0]) / 2, (low[1] + high[1]) / 2, float(low[2])))
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
         return Pose(tuple(pos), tuple(orn))
 
     def sphere_positions(self, name: str) -> np.ndarray:

@@ -39,7 +39,7 @@ from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
-__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
+__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
@@ -56,10 +56,14 @@ STIR_POINTS = 9
 """How many samples of a stir's or mix's path below the rim are constrained to the container's opening."""
 STIR_LEAD_IN = 0.1
 """Fraction of a stir's or mix's samples left free at its start, to go down from over the rim into the container."""
+CHOP_STROKE = 0.07
+"""Metres over its lowest sample within which a chop's knife is taken to be stroking."""
+BLADE_CLEARANCE = 0.002
+"""Height (m) of the knife's edge over the object's support at the bottom of a stroke."""
 SCOOP_DEPTH = 0.003
 """Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
 
-TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20)}
+TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20), "chop": 0.0}
 """Elevation (rad) of a tool's handle over the horizontal at the start of each tool skill."""
 
 SCOOP_TILTS = (math.radians(12), math.radians(-6))
@@ -149,6 +153,8 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     base = centre[2] + support_height(target)
     if skill == "scoop":
         return _scoop_constraints(first, moved, centre, base, rim)
+    if skill == "chop":
+        return _chop_constraints(first, target, centre, centre[2] + BLADE_CLEARANCE)
     goal = centre.copy()
     if skill in ("stir", "mix"):
         goal[2] = base + 0.025
@@ -171,10 +177,11 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     xy = first[at, :2] + goal[:2] - _key_point(skill, first, at, moved)[:2]
     constraints = {at + 1: dict(zip(_DEGREES[:2], xy.tolist()))}
     constraints.setdefault(t + 1, {})["z"] = float(shifted[2])
-    if skill == "sprinkle":
+    if skill == "sprinkle":  # the shaker held tilted, its lip over the target's centre all the while
         held = np.flatnonzero(first[:, 4] >= 0.9 * SPRINKLE_TILT)
-        for k in (held[0], held[-1]):
-            constraints.setdefault(int(k) + 1, {})["theta"] = SPRINKLE_TILT
+        for k in (int(held[0]), int(held[-1])):
+            xy = first[k, :2] + goal[:2] - _key_point(skill, first, k, moved)[:2]
+            constraints.setdefault(k + 1, {}).update(theta=SPRINKLE_TILT, x=float(xy[0]), y=float(xy[1]))
     return constraints
 
 
@@ -200,6 +207,36 @@ def _stir_constraints(first: np.ndarray, target: ShapeSpec, goal: np.ndarray,
     picked = np.linspace(0, len(inside) - 1, STIR_POINTS).round().astype(int)
     return {int(inside[k]) + 1: dict(zip(_DEGREES, (goal + offsets[k] * (scale, scale, 1.0)).tolist()))
             for k in picked}
+
+
+def stroke_start(values: np.ndarray) -> int:
+    """The first sample of a chop's strokes: where the knife first comes within a stroke's height of its lowest."""
+    low = values[:, 2].min()
+    return int(np.argmax(values[:, 2] <= low + CHOP_STROKE))
+
+
+def _chop_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
+                      bottom: float) -> dict[int, dict[str, float]]:
+    """A cut's key constraints: each stroke's lowest sample through the object down to ``bottom``.
+
+    The strokes' lowest samples (local minima after :func:`stroke_start`)
+    keep their horizontal offsets from their centroid, scaled down to 60%
+    of the object's half width, about the object's ``centre``; their height
+    is ``bottom`` (a knife's frame is at the middle of its edge: just over
+    the object's support).
+    """
+    z = first[:, 2]
+    begin = stroke_start(first)
+    lows = [k for k in range(max(begin, 1), len(first) - 1) if z[k] <= z[k - 1] and z[k] < z[k + 1]
+            and z[k] <= z.min() + CHOP_STROKE / 2]
+    if not lows:
+        lows = [int(np.argmin(z))]
+    offsets = first[lows, :2] - first[lows, :2].mean(axis=0)
+    spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
+    half = 0.3 * min(target.extent[0], target.extent[1])
+    scale = min(1.0, half / spread) if spread > 0 else 1.0
+    return {k + 1: {"x": float(centre[0] + dx * scale), "y": float(centre[1] + dy * scale), "z": float(bottom)}
+            for k, (dx, dy) in zip(lows, offsets)}
 
 
 def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, centre: np.ndarray, base: float,

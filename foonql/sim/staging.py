@@ -40,13 +40,20 @@ class SceneTask:
     """A step in scene names: ``skill`` moves body ``moved`` with respect to body ``target``.
 
     ``contents`` name the bodies (sphere groups or loose items) a pour or
-    sprinkle transfers, a scoop takes from, or a stir or mix stirs.
+    sprinkle transfers, a scoop takes from, or a stir or mix stirs;
+    ``outputs`` pairs each output label of the unit with its state labels
+    (what a cut or heating is checked against).
     """
 
     skill: str
     moved: str
     target: str
     contents: tuple[str, ...] = ()
+    outputs: tuple[tuple[str, tuple[str, ...]], ...] = ()
+
+    def states_of(self, label: str) -> tuple[str, ...]:
+        """The state labels the unit's outputs give ``label`` (none when it is not an output)."""
+        return next((states for output, states in self.outputs if output == label), ())
 
 
 @dataclass(frozen=True, slots=True)
@@ -135,7 +142,7 @@ class _Stager:
         task: SceneTask | Unmapped = Unmapped(reason or "no motion model")
         if skill is not None:
             mapped = map_unit(unit, skill, self.shapes)
-            task = self._in_names(mapped, names) if isinstance(mapped, StepTask) else mapped
+            task = self._in_names(mapped, names, unit) if isinstance(mapped, StepTask) else mapped
         self.result.steps.append(StagedStep(unit, skill, task, tuple(dict.fromkeys(names.values()))))
         self._carry_over(unit, names, task)
 
@@ -144,7 +151,7 @@ class _Stager:
             return names[target.key(3)]
         return next((name for key, name in names.items() if key[0] == target), None) or self.body(target)
 
-    def _in_names(self, task: StepTask, names: dict[tuple, str]) -> SceneTask | Unmapped:
+    def _in_names(self, task: StepTask, names: dict[tuple, str], unit: FunctionalUnit) -> SceneTask | Unmapped:
         moved, target = self._name(task.moved, names), self._name(task.target, names)
         if self.shapes.lookup(self.result.label_of(moved)).is_pourable:
             if moved not in self.inside:
@@ -153,10 +160,11 @@ class _Stager:
         if moved == target:
             return Unmapped(f"{task.moved.label!r} would be moved with respect to itself")
         source = target if task.skill in ("scoop", "stir", "mix") else moved
-        contents = self.contents_in(source) if task.skill != "pick-and-place" else ()
+        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop") else ()
         if task.skill in ("pour", "sprinkle", "scoop") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
-        return SceneTask(task.skill, moved, target, contents)
+        outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)
+        return SceneTask(task.skill, moved, target, contents, outputs)
 
     def _carry_over(self, unit: FunctionalUnit, names: dict[tuple, str], task: SceneTask | Unmapped) -> None:
         if isinstance(task, SceneTask) and task.skill == "pick-and-place":

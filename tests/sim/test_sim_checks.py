@@ -1,5 +1,5 @@
 """The outcome checks prove the effect: hollow executions fail (empty bowl stirred, a sprinkle of one grain,
-a hand off its path), and bodies outside a step collide."""
+a hand off its path, a knife that never touches), and bodies outside a step collide."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from foonql.formats import parse_foon
-from foonql.sim import executor, simulate_task_sequence
+from foonql.formats import parse_foon, read_foon
+from foonql.sim import executor, simulate_task_sequence, skills
 from foonql.sim.outcomes import MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
@@ -99,3 +99,19 @@ def test_a_body_outside_the_step_is_knocked_by_the_carried_pitcher(monkeypatch):
     (step,) = simulate_task_sequence(list(parse_foon(POUR_PAST_A_CUP).units), positions=positions).steps
     assert step.objects == ("pitcher", "water", "drinking glass", "cup")
     assert moved[0] > 0.02  # frozen, it would not have moved at all
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("clearance, done", [(skills.BLADE_CLEARANCE, True), (0.15, False)])
+def test_a_slice_cuts_the_tomato_into_pieces_and_a_knife_that_never_touches_fails(recipes_dir, monkeypatch,
+                                                                                  clearance, done):
+    monkeypatch.setattr(skills, "BLADE_CLEARANCE", clearance)  # 0.15: the strokes end 15 cm over the board
+    units = list(read_foon(recipes_dir / "ham_and_cheese_sandwich.txt").units)[:2]
+    placed, sliced = simulate_task_sequence(units).steps
+    assert placed.status == "done"
+    assert sliced.skill == "chop" and sliced.status == ("done" if done else "failed"), sliced
+    if done:
+        assert sliced.measurements["pieces"] >= sliced.measurements["pieces_expected"] == 3
+    else:
+        assert sliced.measurements["pieces"] == 1 and sliced.measurements["cuts"] == 0
+        assert "never went through" in sliced.reason

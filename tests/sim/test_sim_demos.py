@@ -11,6 +11,7 @@ from foonql.formats import read_foon
 from foonql.motion import generate_motion
 from foonql.sim import executor, simulate_task_sequence, write_report
 from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SCOOPED, MIN_STIR_PATH, PATH_TOLERANCE, POUR_SUCCESS
+from foonql.sim.executor import REACH_TOLERANCE
 from foonql.sim.robot import PandaArm
 from foonql.sim.shapes import UnknownShapeWarning
 
@@ -30,9 +31,9 @@ def _assert_all_simulated_done(run):
 def test_ham_and_cheese_sandwich_all_simulated_steps_done(recipes_dir):
     run = simulate_task_sequence(_units(recipes_dir, "ham_and_cheese_sandwich"))
     _assert_all_simulated_done(run)
-    assert [step.status for step in run.steps].count("not simulated") == 1
-    sliced = next(step for step in run.steps if step.status == "not simulated")
-    assert sliced.motion == "slice" and "chop" in sliced.reason
+    assert [step.status for step in run.steps].count("done") == 8
+    sliced = next(step for step in run.steps if step.motion == "slice")
+    assert sliced.skill == "chop" and sliced.measurements["pieces"] >= 3
 
 
 def test_pour_water_from_the_pitcher_into_the_drinking_glass(recipes_dir):
@@ -59,17 +60,32 @@ def test_tomato_salad_all_simulated_steps_done(recipes_dir):
     assert run.warnings == ("no shape for 'basil' in the shape table; using a generic box",)
 
 
-def test_target_moved_out_of_reach_fails_with_its_measured_fraction(recipes_dir, tmp_path):
+def test_target_moved_out_of_reach_fails_before_the_arm_moves(recipes_dir, tmp_path):
     pour = _units(recipes_dir, "glass_of_water")[1]
     run = simulate_task_sequence([pour], positions={"drinking glass": (1.3, 0.0)})
     (step,) = run.steps
-    assert step.status == "failed"
-    assert step.measurements["fraction_in_target"] < POUR_SUCCESS
+    assert step.status == "failed" and step.reason.startswith("out of reach")
+    assert step.measurements["reach_miss_m"] > REACH_TOLERANCE
+    assert step.measurements["path_error_m"] == 0.0  # never driven
     report = json.loads(write_report([run], tmp_path / "report.json").read_text())
     (entry,) = report["runs"][0]["steps"]
-    assert set(entry) >= {"motion", "objects", "status", "measurements", "sim_time"}
+    assert set(entry) >= {"motion", "objects", "status", "measurements", "sim_time", "reason"}
     assert entry["status"] == "failed" and entry["measurements"] == step.measurements
     assert report["runs"][0]["goal"] == run.goal and report["runs"][0]["wall_time"] > 0
+
+
+def test_a_pour_aimed_beside_the_glass_fails_with_its_measured_fraction(recipes_dir, monkeypatch):
+    aimed = executor.key_constraints
+
+    def beside(*args, **kwargs):
+        keys = aimed(*args, **kwargs)
+        return {t: {d: v + (0.15 if d == "y" else 0.0) for d, v in pose.items()} for t, pose in keys.items()}
+
+    monkeypatch.setattr(executor, "key_constraints", beside)
+    (step,) = simulate_task_sequence([_units(recipes_dir, "glass_of_water")[1]]).steps
+    assert step.status == "failed", step
+    assert step.measurements["fraction_in_target"] < POUR_SUCCESS
+    assert "landed in the target" in step.reason
 
 
 def test_equal_seeds_give_equal_runs(recipes_dir):
@@ -115,7 +131,7 @@ def test_a_step_whose_motion_generation_raises_is_not_simulated_and_the_run_goes
     assert broken.status == "not simulated" and broken.skill == "pick-and-place"
     assert "MotionError: forced to fail for the test" in broken.reason
     assert broken.sim_time > 0
-    assert sliced.status == "not simulated" and "chop" in sliced.reason
+    assert sliced.skill == "chop" and sliced.status == "done", sliced
     assert placed.status == "done", placed.measurements
     assert placed.measurements["path_error_m"] < PATH_TOLERANCE
     assert after_first and all(after_first.values()), after_first  # the arm collides with every body again

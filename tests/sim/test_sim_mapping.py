@@ -35,12 +35,24 @@ def test_motion_without_model_and_motion_the_kitchen_cannot_do_are_not_simulated
     bowl = ObjectNode("bowl", (State("empty"),))
     knife = ObjectNode("knife", (State("clean"),))
     crack = _unit("crack", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
-    slice_ = _unit("slice", [ObjectRef(knife, True), ObjectRef(egg, False)], [ObjectRef(egg, False)])
-    staging = stage_units([crack, slice_], default_library(), load_shape_table())
+    slice_ = _unit("slice", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
+    spread = _unit("spread", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
+    staging = stage_units([crack, slice_, spread], default_library(), load_shape_table())
     reasons = [step.task.reason for step in staging.steps]
     assert all(isinstance(step.task, Unmapped) for step in staging.steps)
     assert "No motion model for 'crack'" in reasons[0]
-    assert "no way to execute 'chop'" in reasons[1]
+    assert "no rigid ingredient among the inputs to cut" in reasons[1]
+    assert "no way to execute 'spread'" in reasons[2]
+
+
+def test_a_slice_moves_the_knife_through_the_ingredient_and_knows_the_output_state():
+    tomato = ObjectNode("tomato", (State("whole"),))
+    knife = ObjectNode("knife", (State("clean"),))
+    sliced = ObjectNode("tomato", (State("sliced"),))
+    unit = _unit("slice", [ObjectRef(knife, True), ObjectRef(tomato, False)], [ObjectRef(sliced, False)])
+    (step,) = stage_units([unit], default_library(), load_shape_table()).steps
+    assert (step.task.skill, step.task.moved, step.task.target) == ("chop", "knife", "tomato")
+    assert step.task.states_of("tomato") == ("sliced",)
 
 
 def test_pour_stages_the_spheres_in_the_source_and_moves_them_to_the_target():
@@ -53,7 +65,8 @@ def test_pour_stages_the_spheres_in_the_source_and_moves_them_to_the_target():
     staging = stage_units([unit], default_library(), load_shape_table())
     assert [(p.name, p.holder) for p in staging.placements] == [
         ("pitcher", None), ("water", "pitcher"), ("drinking glass", None)]
-    assert staging.steps[0].task == SceneTask("pour", "pitcher", "drinking glass", ("water",))
+    assert staging.steps[0].task == SceneTask("pour", "pitcher", "drinking glass", ("water",),
+                                              (("water", ("in",)),))
 
 
 def test_every_recipe_stages_its_pourables_inside_containers(recipes_dir):
@@ -81,4 +94,4 @@ def test_pouring_milk_that_is_in_a_carton_moves_the_carton():
     milk_only = _unit("pour", [ObjectRef(milk, True), ObjectRef(cup, False)], [ObjectRef(poured, True)])
     for unit in (both, milk_only):
         staging = stage_units([unit], default_library(), load_shape_table())
-        assert staging.steps[0].task == SceneTask("pour", "carton", "cup", ("milk",)), staging.steps[0].task
+        assert staging.steps[0].task == SceneTask("pour", "carton", "cup", ("milk",), (("milk", ("in",)),))
