@@ -46,16 +46,14 @@ from foonql.sim.outcomes import (
     piece_positions,
     to_local,
 )
+from foonql.sim.processes import PROCESS_SKILLS, heat_contents, press_switch
 from foonql.sim.report import StepResult
-from foonql.sim.robot import HOME_POSTURE, Pose
+from foonql.sim.robot import HAND_DOWN, HOME_POSTURE, REACH_TOLERANCE, Pose
 from foonql.sim.scene import KitchenScene
 from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
 
-__all__ = ["HAND_DOWN", "REACH_TOLERANCE", "STEP_FAILURES", "TRANSIT_SPEED", "Grasp", "StepExecutor"]
-
-HAND_DOWN = tuple(pb.getQuaternionFromEuler((math.pi, 0.0, 0.0)))
-"""The hand's orientation, in the object's frame, for a grasp from above."""
+__all__ = ["STEP_FAILURES", "TRANSIT_SPEED", "Grasp", "StepExecutor"]
 
 def _hand_across(wall: int) -> tuple[float, float, float, float]:
     """The hand's orientation, in the object's frame, for a grasp on the wall facing ``wall`` * y.
@@ -89,8 +87,6 @@ _POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 18
 _POUR_LIFT = 0.02
 _TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
 _ROUND = ("round_container", "cylinder", "sphere")
-REACH_TOLERANCE = 0.03
-"""Metres by which inverse kinematics may miss a key pose of a grasp before the grasp is rejected."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -196,6 +192,8 @@ class StepExecutor:
         self.planned.clear()
         self.reached.clear()
         self.scene.sleep(set(self.scene.objects) - {task.moved, task.target, *task.contents})
+        if task.skill in PROCESS_SKILLS:  # the hand presses the switch: it must collide with it
+            return self._process(staged, task, start)
         bodies = (*self.scene.bodies(task.target), *self.scene.bodies(task.moved))
         for body in bodies:
             self.arm.set_collisions(body, False)
@@ -214,6 +212,15 @@ class StepExecutor:
         status = "done" if outcome.done and path.done else "failed"
         reason = outcome.cause or path.cause
         return StepResult(motion, objects, status, measurements, self.scene.sim_time - start, task.skill, reason)
+
+    def _process(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
+        """Switch an appliance or heat a container (:mod:`foonql.sim.processes`); no FOON motion is tracked."""
+        try:
+            outcome = heat_contents(self.scene, task) if task.skill == "heat" else press_switch(self, task)
+        finally:
+            self._move_joints(HOME_POSTURE)
+        return StepResult(staged.unit.motion.motion_type, staged.objects, "done" if outcome.done else "failed",
+                          outcome.measurements, self.scene.sim_time - start, task.skill, outcome.cause)
 
     def _place_pieces(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
         """A pick-and-place of an object cut in pieces: each piece in turn; done when every one is."""
@@ -349,7 +356,7 @@ class StepExecutor:
         frame_in_body = grasp_choice.frame_in_body
         grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
         above = grasp.compose(Pose((0.0, 0.0, -_APPROACH)))
-        self._move_joints(self.arm.solve_from_home(above)[0])
+        self.move_to(above)
         self._line(grasp)
         miss = self._settle_at(grasp)
         if miss > _GRASP_TOLERANCE:
@@ -369,7 +376,7 @@ class StepExecutor:
         cutting = task.skill == "chop"
         if cutting:
             self._pass_through(task, False)
-        tips = self._follow([_pose_of(v).compose(to_hand) for v in path], task.moved,
+        tips = self.follow([_pose_of(v).compose(to_hand) for v in path], task.moved,
                             None if cutting else task.target, record=True)
         outcome = self._outcome(task, tips, before, body_pose.compose(frame_in_body).compose(to_hand),
                                 pb.getEulerFromQuaternion(held.orientation)[2])
@@ -470,7 +477,7 @@ class StepExecutor:
                 and self.scene.pose(name).position[2] > centre[2] + 0.5 * target.spec.extent[2]]
         return max(tops, default=None)
 
-    def _follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None,
+    def follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None,
                 record: bool = False) -> np.ndarray:
         """Track hand poses ``targets``, one per 10 ms.
 
@@ -506,17 +513,24 @@ class StepExecutor:
             miss = math.dist(self.arm.hand_pose().position, target.position)
             if miss <= 0.005:
                 return miss
-            self._follow([target])
+            self.follow([target])
         return math.dist(self.arm.hand_pose().position, target.position)
 
-    def _line(self, target: Pose, speed: float = TRANSIT_SPEED) -> None:
-        """Move the hand along a straight line to ``target`` (a transit move)."""
+    def line_poses(self, target: Pose, speed: float = TRANSIT_SPEED) -> list[Pose]:
+        """Hand poses every 10 ms along a straight line (and a slerp) from where the hand is to ``target``."""
         here = self.arm.hand_pose()
         distance = min(math.dist(here.position, target.position), _LONGEST_TRANSIT)
         count = max(10, math.ceil(distance / speed / _SAMPLE_PERIOD))
-        poses = [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
-                      _slerp(here.orientation, target.orientation, k / count)) for k in range(1, count + 1)]
-        self._follow(poses)
+        return [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
+                     _slerp(here.orientation, target.orientation, k / count)) for k in range(1, count + 1)]
+
+    def move_to(self, target: Pose) -> None:
+        """A joint-space move to the posture reaching ``target``, solved from the home posture."""
+        self._move_joints(self.arm.solve_from_home(target)[0])
+
+    def _line(self, target: Pose, speed: float = TRANSIT_SPEED) -> None:
+        """Move the hand along a straight line to ``target`` (a transit move)."""
+        self.follow(self.line_poses(target, speed))
 
     def _transit(self, target: Pose) -> None:
         """Move the hand to ``target`` over the safe height: up, across, down."""

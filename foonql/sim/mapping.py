@@ -16,12 +16,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from foonql.model import FunctionalUnit, ObjectNode
+from foonql.sim.processes import PROCESS_SKILLS
 from foonql.sim.shapes import ShapeTable
 
-__all__ = ["SKILLS", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
+__all__ = ["SKILLS", "HEAT_SOURCES", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
-SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop")
-"""Canonical motion types the kitchen executes."""
+SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", *PROCESS_SKILLS)
+"""Canonical motion types and processes the kitchen executes."""
+
+HEAT_SOURCES = ("stove", "oven", "burner", "hot plate", "microwave", "toaster", "grill")
+"""Labels of the appliances that heat what stands on or in them."""
 
 _RELATIONS = ("in", "on", "inside", "onto", "into", "on top of", "in between")
 
@@ -84,8 +88,12 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
     if skill not in SKILLS:
         return Unmapped(f"the kitchen has no way to execute {skill!r} (it executes {', '.join(SKILLS)})")
     moved, passive = _moved_and_passive(unit)
+    if skill == "heat":
+        return _map_heat(unit, shapes)
     if not moved:
         return Unmapped("no input has motion identifier 1, so nothing is moved")
+    if skill in ("switch on", "switch off"):
+        return StepTask(skill, moved[0], moved[0])
     if skill == "pick-and-place":
         return _map_place(unit, moved, passive, shapes)
     if skill in ("pour", "sprinkle"):
@@ -131,6 +139,19 @@ def _map_pour(unit: FunctionalUnit, skill: str, moved: list[ObjectNode], passive
     if target is None:
         return Unmapped(f"no target container to {skill} into")
     return StepTask(skill, source, target, contents)
+
+
+def _map_heat(unit: FunctionalUnit, shapes: ShapeTable) -> StepTask | Unmapped:
+    """Heat the container among the inputs (or the one an input is in) on the heat source among them (or itself)."""
+    nodes = list(unit.input_nodes)
+    sources = [node for node in nodes if node.label in HEAT_SOURCES]
+    containers = [node for node in nodes if node not in sources and shapes.lookup(node.label).role == "container"]
+    holder = next((container_of(node) for node in nodes if container_of(node)), None)
+    container = containers[0] if containers else next((node for node in nodes if node.label == holder), None)
+    if container is None:
+        return Unmapped("no container among the inputs to heat")
+    source = sources[0] if sources else container
+    return StepTask("heat", source, container)
 
 
 def _map_cut(moved: list[ObjectNode], passive: list[ObjectNode], shapes: ShapeTable) -> StepTask | Unmapped:

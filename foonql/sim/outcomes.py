@@ -59,6 +59,7 @@ __all__ = [
     "check_stirred",
     "check_scooped",
     "piece_positions",
+    "inside_container",
     "to_local",
 ]
 
@@ -107,7 +108,7 @@ def to_local(frame: Pose, points: np.ndarray) -> np.ndarray:
     return points @ rotation.T + np.array(inverse.position)
 
 
-def _inside(scene: KitchenScene, holder: str, points: np.ndarray, margin: float) -> np.ndarray:
+def inside_container(scene: KitchenScene, holder: str, points: np.ndarray, margin: float) -> np.ndarray:
     """Which of ``points`` (N, 3) lie inside the container ``holder`` (within ``margin`` over its rim)."""
     return _inside_local(scene.objects[holder].spec, to_local(scene.pose(holder), points), margin)
 
@@ -143,8 +144,8 @@ def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, so
     left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
     """
     points = piece_positions(scene, contents)
-    in_source = _inside(scene, source, points, margin=0.02)
-    inside = _inside(scene, target, points, margin=0.02) & ~in_source
+    in_source = inside_container(scene, source, points, margin=0.02)
+    inside = inside_container(scene, target, points, margin=0.02) & ~in_source
     left = int(in_source.sum())
     released = len(points) - left if released_only else len(points)
     fraction = float(inside.sum() / released) if released else 0.0

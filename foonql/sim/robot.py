@@ -21,9 +21,11 @@ import pybullet_data
 
 from foonql.errors import SimulationError
 
-__all__ = ["PandaArm", "Pose", "HOME_POSTURE"]
+__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "REACH_TOLERANCE"]
 
 HOME_POSTURE = (0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785)
+REACH_TOLERANCE = 0.03
+"""Metres by which inverse kinematics may miss a key pose before the pose counts as out of reach."""
 _ARM = tuple(range(7))
 _FINGERS = (9, 10)
 _GRASP_LINK = 11
@@ -46,6 +48,10 @@ class Pose:
     def inverse(self) -> Pose:
         pos, orn = pb.invertTransform(self.position, self.orientation)
         return Pose(tuple(pos), tuple(orn))
+
+
+HAND_DOWN = tuple(pb.getQuaternionFromEuler((math.pi, 0.0, 0.0)))
+"""The hand's orientation, in a level frame, for a grasp from above (fingers down)."""
 
 
 class PandaArm:

@@ -78,6 +78,10 @@ class KitchenScene:
         self.shapes = shapes if shapes is not None else load_shape_table()
         self.rng = np.random.default_rng(seed)
         self.objects: dict[str, SceneObject] = {}
+        self.heat_on: dict[str, bool] = {}
+        """Which appliances (stove, kettle) are switched on, by name."""
+        self.temperatures: dict[str, float] = {}
+        """The temperature (C) of each heated container's contents, by container name."""
         self.steps_taken = 0
         self.observers: list[Callable[[KitchenScene], None]] = []
         self.client: int = -1

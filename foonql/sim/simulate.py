@@ -20,6 +20,7 @@ from foonql.model import FunctionalUnit
 from foonql.motion import MotionLibrary, default_library
 from foonql.sim.executor import StepExecutor
 from foonql.sim.frames import FrameRecorder
+from foonql.sim.processes import process_skill
 from foonql.sim.report import SimulationRun, StepResult
 from foonql.sim.scene import KitchenScene
 from foonql.sim.shapes import ShapeSpec, ShapeTable, UnknownShapeWarning, load_shape_table
@@ -39,8 +40,8 @@ def print_progress(number: int, total: int, result: StepResult) -> None:
 
 
 def stage_units(units: Sequence[FunctionalUnit], library: MotionLibrary, shapes: ShapeTable) -> Staging:
-    """Resolve each unit's motion type in ``library`` and stage the sequence."""
-    skills = [library.resolve(unit.motion.motion_type) for unit in units]
+    """Resolve each unit's motion type in ``library`` (or as a process: ``boil`` -> ``heat``) and stage the sequence."""
+    skills = [library.resolve(unit.motion.motion_type) or process_skill(unit.motion.motion_type) for unit in units]
     reasons = [None if skill else library.missing_reason(unit.motion.motion_type)
                for unit, skill in zip(units, skills)]
     return stage(units, skills, reasons, shapes)

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from foonql.model import FunctionalUnit, ObjectNode
 from foonql.sim.mapping import StepTask, Unmapped, container_of, map_unit
+from foonql.sim.processes import PROCESS_SKILLS
 from foonql.sim.shapes import ShapeTable
 
 __all__ = ["Placement", "SceneTask", "StagedStep", "Staging", "stage", "layout"]
@@ -157,10 +158,11 @@ class _Stager:
             if moved not in self.inside:
                 return Unmapped(f"{moved!r} is pourable and in no container the arm could move")
             moved = self.inside[moved]
-        if moved == target:
+        if moved == target and task.skill not in PROCESS_SKILLS:
             return Unmapped(f"{task.moved.label!r} would be moved with respect to itself")
-        source = target if task.skill in ("scoop", "stir", "mix") else moved
-        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop") else ()
+        source = target if task.skill in ("scoop", "stir", "mix", "heat") else moved
+        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop", "switch on",
+                                                                  "switch off") else ()
         if task.skill in ("pour", "sprinkle", "scoop") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
         outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)

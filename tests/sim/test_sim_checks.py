@@ -10,7 +10,7 @@ import pybullet as pb
 import pytest
 
 from foonql.formats import parse_foon, read_foon
-from foonql.sim import executor, simulate_task_sequence, skills
+from foonql.sim import executor, processes, simulate_task_sequence, skills
 from foonql.sim.outcomes import MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
@@ -115,3 +115,27 @@ def test_a_slice_cuts_the_tomato_into_pieces_and_a_knife_that_never_touches_fail
     else:
         assert sliced.measurements["pieces"] == 1 and sliced.measurements["cuts"] == 0
         assert "never went through" in sliced.reason
+
+
+@pytest.mark.sim
+def test_the_stove_switched_on_heats_the_milk_to_hot_and_a_stove_left_off_does_not(recipes_dir):
+    placed, poured, switched, heated = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 2, 3, 4)).steps
+    assert switched.skill == "switch on" and switched.status == "done" and switched.measurements["pressed"]
+    assert heated.skill == "heat" and heated.status == "done", heated
+    assert heated.measurements["temperature_c"] >= heated.measurements["target_c"] == 60.0
+    *_, cold = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 2, 4)).steps
+    assert cold.status == "failed" and "is off" in cold.reason
+    assert cold.measurements["temperature_c"] < 60.0
+
+
+@pytest.mark.sim
+def test_a_press_that_stops_over_the_switch_does_not_switch_the_stove_on(recipes_dir, monkeypatch):
+    monkeypatch.setattr(processes, "PRESS_DEPTH", -0.05)  # the hand stops 5 cm over the switch
+    placed, switched = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 3)).steps
+    assert switched.status == "failed" and not switched.measurements["appliance_on"]
+    assert "never touched" in switched.reason
+
+
+def _hot_chocolate(recipes_dir, *numbers):
+    units = list(read_foon(recipes_dir / "hot_chocolate.txt").units)
+    return [units[number - 1] for number in numbers]

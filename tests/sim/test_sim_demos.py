@@ -11,8 +11,7 @@ from foonql.formats import read_foon
 from foonql.motion import generate_motion
 from foonql.sim import executor, simulate_task_sequence, write_report
 from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SCOOPED, MIN_STIR_PATH, PATH_TOLERANCE, POUR_SUCCESS
-from foonql.sim.executor import REACH_TOLERANCE
-from foonql.sim.robot import PandaArm
+from foonql.sim.robot import REACH_TOLERANCE, PandaArm
 from foonql.sim.shapes import UnknownShapeWarning
 
 pytestmark = pytest.mark.sim

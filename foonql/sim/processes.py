@@ -1,0 +1,191 @@
+"""Kitchen processes with no demonstrated motion: switching an appliance on or off, and heating.
+
+FOON units such as ``turn on``, ``boil``, ``heat``, ``cook`` or ``simmer``
+have no motion model (nothing is moved along a demonstrated path); the
+kitchen still executes them, each with a physical effect and a check of it:
+
+- ``switch on`` / ``switch off`` (:data:`PROCESSES` maps the labels): the
+  hand presses the appliance's switch, on its top 3 cm in from its corner
+  nearest the arm, 1 cm down into it; the appliance's heat state changes
+  only when the hand touched it (pybullet's contact points), and the step
+  is done only then;
+- ``heat`` (boil, heat, cook, simmer, fry, ...): the container's contents
+  warm by a lumped model, ``C dT/dt = P - h (T - T_room)``, with the
+  burner's power :data:`BURNER_POWER` only while the heat source is on and
+  the container stands on it (a kettle is its own source), ``C`` the heat
+  capacity of the contents (:data:`CONTENTS_HEAT`) and of the container
+  (:data:`CONTAINER_HEAT`); the physics runs meanwhile, in 0.1 s steps, until
+  the temperature the output state asks for (:data:`STATE_TEMPERATURES`:
+  boiling 100 C, hot 60 C, cooked 90 C, ...) is reached or
+  :data:`LONGEST_HEATING` has passed. The step is done when it is reached;
+  a container holding none of its contents (they were never poured in)
+  fails, as does one off its source or on a source that is off.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pybullet as pb
+
+from foonql.model import normalize_label
+from foonql.sim.outcomes import Outcome, inside_container
+from foonql.sim.robot import HAND_DOWN, REACH_TOLERANCE, Pose
+from foonql.sim.scene import KitchenScene
+
+if TYPE_CHECKING:
+    from foonql.sim.executor import StepExecutor
+    from foonql.sim.staging import SceneTask
+
+__all__ = [
+    "PROCESSES",
+    "PROCESS_SKILLS",
+    "STATE_TEMPERATURES",
+    "ROOM_TEMPERATURE",
+    "BURNER_POWER",
+    "CONTENTS_HEAT",
+    "CONTAINER_HEAT",
+    "LONGEST_HEATING",
+    "PRESS_DEPTH",
+    "target_temperature",
+    "process_skill",
+    "press_switch",
+    "heat_contents",
+]
+
+PROCESSES = {
+    "turn on": "switch on", "switch on": "switch on", "turn off": "switch off", "switch off": "switch off",
+    "boil": "heat", "heat": "heat", "cook": "heat", "simmer": "heat", "fry": "heat", "bake": "heat",
+    "toast": "heat", "warm": "heat", "melt": "heat", "reheat": "heat",
+}
+"""FOON motion labels (without a motion model) the kitchen executes as a process, by process skill."""
+
+PROCESS_SKILLS = ("switch on", "switch off", "heat")
+
+STATE_TEMPERATURES = {"boiling": 100.0, "boiled": 100.0, "cooked": 90.0, "partly cooked": 70.0, "fried": 120.0,
+                      "hot": 60.0, "heated": 50.0, "warm": 40.0, "melted": 35.0, "toasted": 150.0,
+                      "baked": 150.0, "simmered": 90.0}
+"""The temperature (C) contents must reach for each output state a heating can give them."""
+
+ROOM_TEMPERATURE = 20.0
+BURNER_POWER = 1500.0
+"""Watts a switched-on burner (or kettle) puts into what stands on it."""
+CONTENTS_HEAT = 4000.0
+"""Specific heat (J/(kg K)) of food contents (about water's)."""
+CONTAINER_HEAT = 500.0
+"""Specific heat (J/(kg K)) of a container (about steel's)."""
+HEAT_LOSS = 0.5
+"""Watts lost to the room per kelvin over room temperature."""
+LONGEST_HEATING = 240.0
+"""Simulated seconds a heating waits at most for its temperature."""
+
+_DEFAULT_TARGET = 60.0
+_SWITCH_INSET = 0.03
+PRESS_DEPTH = 0.01
+"""Metres the hand pushes down into a switch."""
+_PRESS_SPEED = 0.1
+
+
+def target_temperature(task: SceneTask) -> tuple[float, str]:
+    """The temperature the unit's outputs ask of the heated contents, and the state that asks it (the highest)."""
+    found = [(STATE_TEMPERATURES[state], state) for _, states in task.outputs for state in states
+             if state in STATE_TEMPERATURES]
+    return max(found, default=(_DEFAULT_TARGET, "heated"))
+
+
+def process_skill(motion: str) -> str | None:
+    """The process skill of FOON motion label ``motion`` (``boil`` -> ``heat``), or None."""
+    return PROCESSES.get(normalize_label(motion))
+
+
+def _switch_point(scene: KitchenScene, name: str) -> tuple[tuple[float, float, float], float]:
+    """Where an appliance's switch is, and the hand's heading there.
+
+    The switch is on the appliance's top, :data:`_SWITCH_INSET` in from both
+    edges of its corner nearest the arm (clear of a pot standing in the
+    middle); the hand's long side lies across the line from the middle to it.
+    """
+    low, high = (np.array(corner) for corner in pb.getAABB(scene.objects[name].body, physicsClientId=scene.client))
+    centre = (low + high) / 2
+    corner = np.array([low[0] if abs(low[0]) < abs(high[0]) else high[0],
+                       low[1] if abs(low[1]) < abs(high[1]) else high[1]])
+    inwards = np.sign(centre[:2] - corner)
+    x, y = corner + inwards * _SWITCH_INSET
+    heading = math.atan2(y - centre[1], x - centre[0])
+    return (float(x), float(y), float(high[2])), heading
+
+
+def press_switch(executor: StepExecutor, task: SceneTask) -> Outcome:
+    """Press the switch of appliance ``task.moved`` (:data:`PRESS_DEPTH` into its top); set its heat state if touched."""
+    scene, arm, depth = executor.scene, executor.arm, PRESS_DEPTH
+    (x, y, top), heading = _switch_point(scene, task.moved)
+    hand = tuple(pb.multiplyTransforms((0, 0, 0), pb.getQuaternionFromEuler((0.0, 0.0, heading)), (0, 0, 0),
+                                       HAND_DOWN)[1])
+    over, into = Pose((x, y, top + 0.08), hand), Pose((x, y, top - depth), hand)
+    miss, _ = arm.reach([over, into])
+    if miss > REACH_TOLERANCE:
+        return Outcome(False, {"reach_miss_m": round(miss, 4)},
+                       f"out of reach: the switch of {task.moved!r} is missed by {miss:.3f} m")
+    executor.move_to(over)
+    body = scene.objects[task.moved].body
+    touched = False
+    for pose in executor.line_poses(into, _PRESS_SPEED):
+        executor.follow([pose])
+        touched = touched or bool(pb.getContactPoints(arm.body, body, physicsClientId=scene.client))
+    executor.follow(executor.line_poses(over))
+    on = task.skill == "switch on"
+    if touched:
+        scene.heat_on[task.moved] = on
+    return Outcome.judged(touched, {"pressed": touched, "appliance_on": scene.heat_on.get(task.moved, False),
+                                    "reach_miss_m": round(miss, 4)},
+                          f"the hand never touched the switch of {task.moved!r}")
+
+
+def _stands_on(scene: KitchenScene, item: str, support: str) -> bool:
+    """Does body ``item`` stand on body ``support`` (its bottom within 1.5 cm of the top, its centre over it)?"""
+    low, high = pb.getAABB(scene.objects[support].body, physicsClientId=scene.client)
+    item_low, item_high = pb.getAABB(scene.objects[item].body, physicsClientId=scene.client)
+    x, y = (item_low[0] + item_high[0]) / 2, (item_low[1] + item_high[1]) / 2
+    return low[0] <= x <= high[0] and low[1] <= y <= high[1] and abs(item_low[2] - high[2]) <= 0.015
+
+
+def _contents_inside(scene: KitchenScene, task: SceneTask) -> tuple[int, float]:
+    """How many pieces of ``task.contents`` are inside the container ``task.target``, and their mass (kg)."""
+    bodies = [body for name in task.contents for body in scene.bodies(name)]
+    if not bodies:
+        return 0, 0.0
+    points = np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0] for body in bodies])
+    inside = inside_container(scene, task.target, points, margin=0.02)
+    mass = sum(pb.getDynamicsInfo(body, -1, physicsClientId=scene.client)[0]
+               for body, there in zip(bodies, inside) if there)
+    return int(inside.sum()), float(mass)
+
+
+def heat_contents(scene: KitchenScene, task: SceneTask) -> Outcome:
+    """Heat container ``task.target`` on source ``task.moved`` until its contents reach the output state's temperature."""
+    goal, state = target_temperature(task)
+    source, container = task.moved, task.target
+    powered = scene.heat_on.get(source, False)
+    standing = source == container or _stands_on(scene, container, source)
+    pieces, mass = _contents_inside(scene, task)
+    capacity = mass * CONTENTS_HEAT + scene.objects[task.target].spec.mass * CONTAINER_HEAT
+    temperature = scene.temperatures.get(container, ROOM_TEMPERATURE)
+    power = BURNER_POWER if powered and standing else 0.0
+    waited = 0.0
+    while temperature < goal and waited < LONGEST_HEATING and (power > 0.0 or waited == 0.0):
+        scene.settle(0.1)
+        waited += 0.1
+        temperature += 0.1 * (power - HEAT_LOSS * (temperature - ROOM_TEMPERATURE)) / capacity
+    scene.temperatures[container] = temperature
+    figures = {"temperature_c": round(temperature, 1), "target_c": goal, "heated_s": round(waited, 1),
+               "source_on": powered, "on_source": standing, "pieces": pieces}
+    if not pieces:
+        return Outcome(False, figures, f"{container!r} holds none of {', '.join(task.contents) or 'its contents'}")
+    if not powered:
+        return Outcome(False, figures, f"the heat source {source!r} is off")
+    if not standing:
+        return Outcome(False, figures, f"{container!r} does not stand on {source!r}")
+    return Outcome.judged(temperature >= goal - 1e-6, figures,
+                          f"the contents reached {temperature:.0f} C, under the {goal:.0f} C of {state!r}")
