@@ -38,18 +38,21 @@ from foonql.sim.cutting import MAX_CUTS, check_cut, cut_offsets, expected_pieces
 from foonql.sim.outcomes import (
     STILL_SPEED,
     Outcome,
+    check_covered,
     check_path,
     check_placed,
     check_poured,
+    carried_spheres,
     check_scooped,
     check_stirred,
     piece_positions,
     to_local,
 )
-from foonql.sim.processes import PROCESS_SKILLS, heat_contents, press_switch
+from foonql.sim.processes import LID_SKILLS, PROCESS_SKILLS, heat_contents, press_switch
 from foonql.sim.report import StepResult
 from foonql.sim.robot import HAND_DOWN, HOME_POSTURE, REACH_TOLERANCE, Pose
 from foonql.sim.scene import KitchenScene
+from foonql.sim.shapes import ShapeSpec
 from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
 
@@ -85,8 +88,10 @@ _LEAD_IN = 0.1
 _REACH_EVERY = 5
 _POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 180))
 _POUR_LIFT = 0.02
+_SPOON_POUR_BACK = 0.06
 _TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
 _ROUND = ("round_container", "cylinder", "sphere")
+_PLACING = ("pick-and-place", *LID_SKILLS)
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,6 +162,8 @@ class StepExecutor:
         self.lam = lam
         self.substeps = max(1, round(_SAMPLE_PERIOD / scene.time_step))
         self.placed: dict[str, int] = {}
+        self.carried: dict[str, tuple[int, ...]] = {}
+        """The spheres each spoon took in its last scoop (what a pour from it pours)."""
         self.planned: list[tuple[float, float, float]] = []
         self.reached: list[tuple[float, float, float]] = []
 
@@ -199,7 +206,7 @@ class StepExecutor:
             self.arm.set_collisions(body, False)
         try:
             try:
-                outcome = self._execute(motion, task)
+                outcome = self._execute("pick-and-place" if task.skill in LID_SKILLS else motion, task)
             finally:
                 if self.arm.held is not None:
                     self._let_go()
@@ -266,6 +273,8 @@ class StepExecutor:
             return [Grasp(pose, hand, frame_in_body, self._lifted(task, held, swing))
                     for swing in _TOOL_SWINGS for hand in hands]
         target = self.scene.pose(task.target).position
+        if spec.role == "utensil":
+            return self._spoon_pours(task, pose, spec)
         away = (pose.position[0] - target[0], pose.position[1] - target[1])
         bearing, distance = math.atan2(away[1], away[0]), math.hypot(*away)
         outwards = math.atan2(pose.position[1], pose.position[0])
@@ -281,6 +290,30 @@ class StepExecutor:
             x, y, z = grasp_offset(spec, True)
             grasps += [Grasp(here, Pose((x, -wall * y, z), _hand_across(wall)), pose.inverse().compose(here),
                              None if turn == 0.0 else frame) for wall in (first, -first)]
+        return grasps
+
+    def _spoon_pours(self, task: SceneTask, pose: Pose, spec: ShapeSpec) -> list[Grasp]:
+        """Grasps for pouring from a spoon: held from above at its handle, carried level to beside the target.
+
+        The motion's frame points along the spoon's open tip (its -x), so the
+        pour's tilt tips the bowl out over its tip. The spoon is carried to
+        :data:`_SPOON_POUR_BACK` short of the target's centre, seen from the
+        arm (then from each of :data:`_TOOL_SWINGS` round it), over its rim.
+        """
+        frame_in_body = Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, 0.0, math.pi))))
+        frame = pose.compose(frame_in_body)
+        target = self.scene.pose(task.target).position
+        rim = target[2] + self.scene.objects[task.target].spec.extent[2] + _TOOL_LIFT["scoop"] + 0.04
+        outwards = math.atan2(target[1], target[0])
+        grasps = []
+        for swing in _TOOL_SWINGS:
+            heading = outwards + swing
+            spot = (target[0] - _SPOON_POUR_BACK * math.cos(heading), target[1] - _SPOON_POUR_BACK * math.sin(heading),
+                    rim)
+            lift = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+            for turn in (0.0, math.pi):
+                hand = pose.compose(Pose(grasp_offset(spec, False), _turned(HAND_DOWN, turn)))
+                grasps.append(Grasp(frame, frame.inverse().compose(hand), frame_in_body, lift))
         return grasps
 
     def _upright(self, name: str) -> tuple[Pose, float]:
@@ -406,20 +439,25 @@ class StepExecutor:
         target's frame; in the world for a cut, whose knife had ``heading``).
         """
         scene = self.scene
-        if task.skill == "pick-and-place":
+        if task.skill in _PLACING:
             self._let_go()
-            self.placed[task.target] = self.placed.get(task.target, 0) + 1
             scene.settle_until_still(task.moved, STILL_SPEED, 0.5, at_most=1.5)
+            if task.skill in LID_SKILLS:
+                return check_covered(scene, task.moved, task.target, task.skill == "cover")
+            self.placed[task.target] = self.placed.get(task.target, 0) + 1
             return check_placed(scene, task.moved, task.target)
         if task.skill == "scoop":
-            outcome = check_scooped(scene, task.moved, task.contents)
+            carried, spheres = carried_spheres(scene, task.moved, task.contents)
+            self.carried[task.moved] = carried
+            outcome = check_scooped(carried, spheres)
         elif task.skill == "chop":
             outcome = self._cut(task, tips, heading)
         elif before is not None:
             outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:
             scene.settle(0.6)
-            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle")
+            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle",
+                                   self.carried.pop(task.moved, None))
         self._transit(put_back)
         self._let_go()
         scene.settle(0.3)
@@ -443,8 +481,9 @@ class StepExecutor:
         first = generate_motion(motion, start, self.lam, self.library).values
         target = self.scene.objects[task.target]
         stack = self._stack_top(task) if task.skill == "pick-and-place" else None
+        goal = self._free_spot(task) if task.skill == "uncover" else self.scene.pose(task.target)
         keys = key_constraints(task.skill, first, self.scene.objects[task.moved].spec, target.spec,
-                               to_task.compose(self.scene.pose(task.target)), self.placed.get(task.target, 0),
+                               to_task.compose(goal), self.placed.get(task.target, 0),
                                None if stack is None else stack - held.position[2])
         path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
         if task.skill == "chop":  # the knife is lifted over the object: its approach is not needed
@@ -463,6 +502,25 @@ class StepExecutor:
     def _contents_in(self, task: SceneTask) -> np.ndarray:
         """The positions (N, 3) of the pieces of ``task``'s contents, in its target's frame."""
         return to_local(self.scene.pose(task.target), piece_positions(self.scene, task.contents))
+
+    def _free_spot(self, task: SceneTask) -> Pose:
+        """Where on the table a lid taken off ``task.target`` goes: beside it, clearest of the other bodies."""
+        centre = np.array(self.scene.pose(task.target).position)
+        away = self.scene.objects[task.target].spec.footprint_radius + \
+            self.scene.objects[task.moved].spec.footprint_radius + 0.03
+        others = [(np.array(self.scene.pose(name).position[:2]), obj.spec.footprint_radius)
+                  for name, obj in self.scene.objects.items()
+                  if obj.body is not None and name not in (task.moved, task.target)]
+
+        def clearance(spot: np.ndarray) -> float:
+            reach = math.hypot(*spot)
+            inside = 0.0 if 0.35 <= reach <= 0.65 else -1.0
+            return inside + min((float(np.linalg.norm(spot - xy)) - radius for xy, radius in others), default=1.0)
+
+        spots = [centre[:2] + away * np.array([math.cos(a), math.sin(a)])
+                 for a in np.linspace(0.0, 2.0 * math.pi, 12, endpoint=False)]
+        best = max(spots, key=clearance)
+        return Pose((float(best[0]), float(best[1]), 0.0))
 
     def _stack_top(self, task: SceneTask) -> float | None:
         """The height of the top of the rigid bodies lying on a flat target (None when nothing does)."""

@@ -16,12 +16,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from foonql.model import FunctionalUnit, ObjectNode
-from foonql.sim.processes import PROCESS_SKILLS
+from foonql.sim.processes import LID_SKILLS, PROCESS_SKILLS
 from foonql.sim.shapes import ShapeTable
 
 __all__ = ["SKILLS", "HEAT_SOURCES", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
-SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", *PROCESS_SKILLS)
+SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", *LID_SKILLS, *PROCESS_SKILLS)
 """Canonical motion types and processes the kitchen executes."""
 
 HEAT_SOURCES = ("stove", "oven", "burner", "hot plate", "microwave", "toaster", "grill")
@@ -94,6 +94,12 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
         return Unmapped("no input has motion identifier 1, so nothing is moved")
     if skill in ("switch on", "switch off"):
         return StepTask(skill, moved[0], moved[0])
+    if skill in LID_SKILLS:
+        lid = next((node for node in moved if "lid" in node.label), moved[0])
+        holder = _first([node for node in unit.input_nodes if node is not lid], shapes, ("container",))
+        if holder is None:
+            return Unmapped(f"no container to {skill} with {lid.label!r}")
+        return StepTask(skill, lid, holder)
     if skill == "pick-and-place":
         return _map_place(unit, moved, passive, shapes)
     if skill in ("pour", "sprinkle"):

@@ -55,9 +55,11 @@ __all__ = [
     "check_path",
     "path_error",
     "check_placed",
+    "check_covered",
     "check_poured",
     "check_stirred",
     "check_scooped",
+    "carried_spheres",
     "piece_positions",
     "inside_container",
     "to_local",
@@ -136,14 +138,43 @@ def check_placed(scene: KitchenScene, name: str, target: str) -> Outcome:
                           "the object does not rest on the target")
 
 
+def check_covered(scene: KitchenScene, lid: str, container: str, covered: bool) -> Outcome:
+    """Does ``lid`` lie on ``container``'s rim (``covered``), or off it on the table (not ``covered``)?
+
+    On: its centre within half the container's inner radius of the axis,
+    its bottom within 2 cm of the rim, still. Off: its centre further than
+    the container's radius plus its own from the axis, on the table
+    (bottom under 2 cm), still.
+    """
+    low, high = pb.getAABB(scene.objects[lid].body, physicsClientId=scene.client)
+    centre = np.array([(low[0] + high[0]) / 2, (low[1] + high[1]) / 2, low[2]])
+    local = to_local(scene.pose(container), centre[None])[0]
+    spec = scene.objects[container].spec
+    offset, speed = float(np.hypot(local[0], local[1])), scene.speed(lid)
+    figures = {"offset_m": round(offset, 4), "bottom_over_rim_m": round(float(local[2] - spec.extent[2]), 4),
+               "speed_m_s": round(speed, 4)}
+    if covered:
+        done = offset <= inner_radius(spec) / 2 and abs(local[2] - spec.extent[2]) <= 0.02 and speed <= STILL_SPEED
+        return Outcome.judged(done, figures, "the lid does not lie on the container's rim")
+    off = offset > spec.footprint_radius + scene.objects[lid].spec.footprint_radius * 0.5
+    done = off and low[2] <= 0.02 and speed <= STILL_SPEED
+    return Outcome.judged(done, figures, "the lid is not off the container on the table")
+
+
 def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, source: str,
-                 released_only: bool = False) -> Outcome:
+                 released_only: bool = False, bodies: tuple[int, ...] | None = None) -> Outcome:
     """What fraction of the pieces of ``contents`` ended in ``target`` (and how many stayed in ``source``)?
 
     With ``released_only`` (a sprinkle) the fraction is of the pieces that
     left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
+    ``bodies`` restricts the pieces to those (what a spoon carried); none
+    fails.
     """
-    points = piece_positions(scene, contents)
+    if bodies is not None and not bodies:
+        return Outcome(False, {"fraction_in_target": 0.0, "pieces": 0, "in_target": 0, "left_in_source": 0},
+                       f"{source!r} carries nothing to pour")
+    points = piece_positions(scene, contents) if bodies is None else \
+        np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0] for body in bodies])
     in_source = inside_container(scene, source, points, margin=0.02)
     inside = inside_container(scene, target, points, margin=0.02) & ~in_source
     left = int(in_source.sum())
@@ -231,15 +262,21 @@ def check_stirred(scene: KitchenScene, target: str, local: np.ndarray, before: n
                           f"the contents moved under {MIN_CONTENTS_MOTION} m")
 
 
-def check_scooped(scene: KitchenScene, tool: str, contents: tuple[str, ...]) -> Outcome:
-    """How many spheres of ``contents`` lie in the spoon ``tool``'s bowl now?"""
+def carried_spheres(scene: KitchenScene, tool: str, contents: tuple[str, ...]) -> tuple[tuple[int, ...], int]:
+    """The spheres of ``contents`` lying in the spoon ``tool``'s bowl now (body ids), and how many spheres there are."""
     spec = scene.objects[tool].spec
-    points = np.concatenate([scene.sphere_positions(name) for name in contents
-                             if scene.objects[name].body is None] or [np.zeros((0, 3))])
-    local = to_local(scene.pose(tool), points)
+    bodies = [body for name in contents if scene.objects[name].body is None for body in scene.objects[name].spheres]
+    if not bodies:
+        return (), 0
+    local = to_local(scene.pose(tool), np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0]
+                                                 for body in bodies]))
     half_x, half_y, height = spec.size[0] / 2, spec.size[1] / 2, spec.size[2]
     carried = (np.abs(local[:, 0]) <= half_x) & (np.abs(local[:, 1]) <= half_y) & \
         (local[:, 2] >= 0.0) & (local[:, 2] <= height + 0.02)
-    count = int(carried.sum())
-    return Outcome.judged(count >= MIN_SCOOPED, {"spheres_carried": count, "spheres": int(len(points))},
+    return tuple(body for body, inside in zip(bodies, carried) if inside), len(bodies)
+
+
+def check_scooped(carried: tuple[int, ...], spheres: int) -> Outcome:
+    """Does the spoon carry at least :data:`MIN_SCOOPED` of the ``spheres`` (the ``carried`` ones)?"""
+    return Outcome.judged(len(carried) >= MIN_SCOOPED, {"spheres_carried": len(carried), "spheres": spheres},
                           f"the spoon carries fewer than {MIN_SCOOPED} spheres")

@@ -42,6 +42,7 @@ if TYPE_CHECKING:
 __all__ = [
     "PROCESSES",
     "PROCESS_SKILLS",
+    "LID_SKILLS",
     "STATE_TEMPERATURES",
     "ROOM_TEMPERATURE",
     "BURNER_POWER",
@@ -59,10 +60,16 @@ PROCESSES = {
     "turn on": "switch on", "switch on": "switch on", "turn off": "switch off", "switch off": "switch off",
     "boil": "heat", "heat": "heat", "cook": "heat", "simmer": "heat", "fry": "heat", "bake": "heat",
     "toast": "heat", "warm": "heat", "melt": "heat", "reheat": "heat",
+    "cover": "cover", "put on lid": "cover", "uncover": "uncover", "remove lid": "uncover", "take off lid": "uncover",
 }
-"""FOON motion labels (without a motion model) the kitchen executes as a process, by process skill."""
+"""FOON motion labels without a motion model of their own the kitchen executes, by skill.
+
+``cover`` and ``uncover`` move a lid by the pick-and-place model
+(:data:`LID_SKILLS`); the others are processes (:data:`PROCESS_SKILLS`).
+"""
 
 PROCESS_SKILLS = ("switch on", "switch off", "heat")
+LID_SKILLS = ("cover", "uncover")
 
 STATE_TEMPERATURES = {"boiling": 100.0, "boiled": 100.0, "cooked": 90.0, "partly cooked": 70.0, "fried": 120.0,
                       "hot": 60.0, "heated": 50.0, "warm": 40.0, "melted": 35.0, "toasted": 150.0,

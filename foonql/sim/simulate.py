@@ -18,6 +18,7 @@ from pathlib import Path
 from foonql.errors import SimulationError
 from foonql.model import FunctionalUnit
 from foonql.motion import MotionLibrary, default_library
+from foonql.sim.bodies import inner_radius
 from foonql.sim.executor import StepExecutor
 from foonql.sim.frames import FrameRecorder
 from foonql.sim.processes import process_skill
@@ -28,6 +29,8 @@ from foonql.sim.skills import place_offset, support_height
 from foonql.sim.staging import SceneTask, Staging, layout, stage
 
 __all__ = ["ProgressCallback", "simulate_task_sequence", "build_kitchen", "stage_units", "print_progress"]
+
+_OPEN_CONTAINERS = ("round_container", "box_container")
 
 ProgressCallback = Callable[[int, int, StepResult], None]
 """Called after each step with (step number from 1, number of steps, its result)."""
@@ -105,8 +108,9 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
             frame = scene.pose(holder.name).position
             dx, dy = place_offset(holder.spec, held.get(holder.name, 0))
             held[holder.name] = held.get(holder.name, 0) + 1
-            obj = scene.add_object(placement.label, (frame[0] + dx, frame[1] + dy),
-                                   frame[2] + support_height(holder.spec) + 0.002)
+            on_rim = holder.spec.kind in _OPEN_CONTAINERS and spec.footprint_radius > inner_radius(holder.spec)
+            rest = holder.spec.extent[2] if on_rim else support_height(holder.spec)  # a lid lies on the rim
+            obj = scene.add_object(placement.label, (frame[0] + dx, frame[1] + dy), frame[2] + rest + 0.002)
         if obj.name != placement.name:
             raise AssertionError(f"staged {placement.name!r} became {obj.name!r}")
     scene.settle(0.3)

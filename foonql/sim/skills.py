@@ -60,6 +60,8 @@ CHOP_STROKE = 0.07
 """Metres over its lowest sample within which a chop's knife is taken to be stroking."""
 BLADE_CLEARANCE = 0.002
 """Height (m) of the knife's edge over the object's support at the bottom of a stroke."""
+LID_CLEARANCE = 0.005
+"""Metres over the rim (cover) or the table (uncover) at which a lid is let go."""
 SCOOP_DEPTH = 0.003
 """Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
 
@@ -153,6 +155,9 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     base = centre[2] + support_height(target)
     if skill == "scoop":
         return _scoop_constraints(first, moved, centre, base, rim)
+    if skill in ("cover", "uncover"):  # the lid's bottom onto the rim, or onto the table spot given as the target
+        lift = rim + LID_CLEARANCE if skill == "cover" else centre[2] + LID_CLEARANCE
+        return {len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(lift)}}
     if skill == "chop":
         return _chop_constraints(first, target, centre, centre[2] + BLADE_CLEARANCE)
     goal = centre.copy()

@@ -5,7 +5,7 @@ output node whose label is also an input's label continues that input's body
 (``tomato (whole)`` -> ``tomato (chopped)``); an input node not seen before is
 a new body (so the second plain slice of a sandwich is a second ``bread``);
 an output with a new label (``sandwich``) names the body of the step's
-target. Pourable contents start as spheres in the container a state names
+target. A pour from a spoon after a scoop pours what the scoop took. Pourable contents start as spheres in the container a state names
 (``in [pitcher]``, ``contains {water}``) or in their default container from
 the shape table; other items named ``in``/``on`` a container start there.
 Top-level bodies are laid out on the table by :func:`layout`.
@@ -85,6 +85,7 @@ class _Stager:
         self.body_of: dict[tuple, str] = {}
         self.latest: dict[str, str] = {}
         self.inside: dict[str, str] = {}
+        self.scooped: dict[str, tuple[str, ...]] = {}
 
     def _new(self, label: str, holder: str | None) -> str:
         taken = {p.name for p in self.result.placements}
@@ -163,6 +164,8 @@ class _Stager:
         source = target if task.skill in ("scoop", "stir", "mix", "heat") else moved
         contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop", "switch on",
                                                                   "switch off") else ()
+        if task.skill in ("pour", "sprinkle") and not contents:
+            contents = self.scooped.pop(source, ())  # what a spoon took in a scoop
         if task.skill in ("pour", "sprinkle", "scoop") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
         outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)
@@ -174,6 +177,8 @@ class _Stager:
         elif isinstance(task, SceneTask) and task.skill in ("pour", "sprinkle"):
             for item in task.contents:
                 self.inside[item] = task.target
+        elif isinstance(task, SceneTask) and task.skill == "scoop":
+            self.scooped[task.moved] = task.contents
         output_keys = {node.key(3) for node in unit.output_nodes}
         by_label = {}
         for node in unit.input_nodes:
