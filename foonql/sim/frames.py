@@ -1,9 +1,12 @@
-"""PNG frames of a run from a fixed camera, rendered by pybullet's software renderer.
+"""PNG frames and an animated GIF per step of a run, from a fixed camera, by pybullet's software renderer.
 
 :class:`FrameRecorder` is a scene observer: every ``every`` simulated seconds
-it renders the kitchen with ``ER_TINY_RENDERER`` (no GPU, no display) and
-writes ``frame_00000.png``, ``frame_00001.png``, ... into its folder. PNG
-files are written by :func:`write_png` with zlib alone.
+it renders the kitchen (640x480 by default) with ``ER_TINY_RENDERER`` (no
+GPU, no display) and writes ``frame_00000.png``, ``frame_00001.png``, ...
+into its folder; :meth:`FrameRecorder.end_step` writes the frames of the
+step just run as ``step_01.gif``, ... (imageio), played at
+:data:`GIF_FRAME_SECONDS` a frame. PNG files are written by
+:func:`write_png` with zlib alone.
 """
 
 from __future__ import annotations
@@ -17,7 +20,10 @@ import pybullet as pb
 
 from foonql.sim.scene import KitchenScene
 
-__all__ = ["FrameRecorder", "write_png", "CAMERA_TARGET", "CAMERA_EYE"]
+__all__ = ["FrameRecorder", "write_png", "CAMERA_TARGET", "CAMERA_EYE", "GIF_FRAME_SECONDS"]
+
+GIF_FRAME_SECONDS = 0.1
+"""How long each frame shows in a step's GIF (frames every 0.25 simulated s play 2.5 times as fast)."""
 
 CAMERA_EYE = (1.05, -0.75, 0.65)
 """Where the fixed camera stands, in metres (in front of the arm, to its right, above)."""
@@ -55,12 +61,14 @@ class FrameRecorder:
         (width, height) in pixels.
     """
 
-    def __init__(self, folder: str | Path, every: float = 0.25, size: tuple[int, int] = (320, 240)):
+    def __init__(self, folder: str | Path, every: float = 0.25, size: tuple[int, int] = (640, 480)):
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
         self.every = every
         self.size = size
         self.written: list[Path] = []
+        self.animations: list[Path] = []
+        self._step_frames: list[np.ndarray] = []
         self._next = 0.0
         self._view = pb.computeViewMatrix(CAMERA_EYE, CAMERA_TARGET, (0, 0, 1))
         self._projection = pb.computeProjectionMatrixFOV(50, size[0] / size[1], 0.05, 5.0)
@@ -79,4 +87,17 @@ class FrameRecorder:
         rgb = np.reshape(np.asarray(image, dtype=np.uint8), (height, width, 4))[:, :, :3]
         path = write_png(self.folder / f"frame_{len(self.written):05d}.png", rgb)
         self.written.append(path)
+        self._step_frames.append(rgb)
+        return path
+
+    def end_step(self, number: int) -> Path | None:
+        """Write the frames captured since the last step as ``step_<number>.gif``; return its path (None: no frames)."""
+        import imageio.v3 as iio
+
+        frames, self._step_frames = self._step_frames, []
+        if not frames:
+            return None
+        path = self.folder / f"step_{number:02d}.gif"
+        iio.imwrite(path, np.stack(frames), duration=GIF_FRAME_SECONDS * 1000, loop=0)
+        self.animations.append(path)
         return path

@@ -77,6 +77,8 @@ STATE_TEMPERATURES = {"boiling": 100.0, "boiled": 100.0, "cooked": 90.0, "partly
 """The temperature (C) contents must reach for each output state a heating can give them."""
 
 ROOM_TEMPERATURE = 20.0
+HOT_COLOUR = (0.75, 0.2, 0.1, 1.0)
+"""An appliance switched on is drawn in this colour (its own when off)."""
 BURNER_POWER = 1500.0
 """Watts a switched-on burner (or kettle) puts into what stands on it."""
 CONTENTS_HEAT = 4000.0
@@ -145,6 +147,8 @@ def press_switch(executor: StepExecutor, task: SceneTask) -> Outcome:
     on = task.skill == "switch on"
     if touched:
         scene.heat_on[task.moved] = on
+        colour = HOT_COLOUR if on else scene.objects[task.moved].spec.colour
+        pb.changeVisualShape(body, -1, rgbaColor=list(colour), physicsClientId=scene.client)
     return Outcome.judged(touched, {"pressed": touched, "appliance_on": scene.heat_on.get(task.moved, False),
                                     "reach_miss_m": round(miss, 4)},
                           f"the hand never touched the switch of {task.moved!r}")

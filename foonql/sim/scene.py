@@ -2,8 +2,9 @@
 
 :class:`KitchenScene` is a context manager owning one pybullet client in
 DIRECT mode (no display, no GPU); every pybullet call passes its
-``physicsClientId``. The table top is the plane z = 0 and the arm stands at
-the origin facing +x. Time advances only through :meth:`KitchenScene.step`,
+``physicsClientId``. The kitchen counter (:data:`COUNTER_HALF_EXTENTS`) has
+its top at z = 0, over a floor 0.9 m below; the arm stands on it at the
+origin facing +x. Time advances only through :meth:`KitchenScene.step`,
 by a fixed time step, so a run is repeatable for a given seed.
 """
 
@@ -20,9 +21,12 @@ from foonql.sim.bodies import create_body, create_sphere_shapes, inner_radius
 from foonql.sim.robot import PandaArm, Pose
 from foonql.sim.shapes import ShapeSpec, ShapeTable, load_shape_table
 
-__all__ = ["SceneObject", "KitchenScene", "TABLE_HALF_EXTENTS"]
+__all__ = ["SceneObject", "KitchenScene", "COUNTER_HALF_EXTENTS", "COUNTER_CENTRE"]
 
-TABLE_HALF_EXTENTS = (1.2, 1.2, 0.03)
+COUNTER_HALF_EXTENTS = (0.55, 0.8, 0.45)
+"""The kitchen counter's half extents (m): 1.1 m deep (x), 1.6 m wide (y), 0.9 m high; its top is z = 0."""
+COUNTER_CENTRE = (0.45, 0.0, -0.45)
+"""Where the counter's centre is: the arm stands 10 cm in from its back edge, facing +x."""
 
 
 @dataclass(slots=True)
@@ -114,13 +118,18 @@ class KitchenScene:
         pb.setPhysicsEngineParameter(fixedTimeStep=self.time_step, numSolverIterations=self.solver_iterations,
                                      deterministicOverlappingPairs=1, enableConeFriction=0,
                                      contactBreakingThreshold=0.002, physicsClientId=client)
-        half = list(TABLE_HALF_EXTENTS)
-        collision = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.3, 1],
-                                      physicsClientId=client)
-        self.table = pb.createMultiBody(0, collision, visual, [0.4, 0, -half[2]], physicsClientId=client)
-        pb.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=client)
+        self.table = self._slab(COUNTER_HALF_EXTENTS, COUNTER_CENTRE, (0.55, 0.4, 0.3, 1))
+        self._slab((3.0, 3.0, 0.01), (0.4, 0.0, -2 * COUNTER_HALF_EXTENTS[2] - 0.01), (0.35, 0.35, 0.38, 1))
         self.arm = PandaArm(client)
+
+    def _slab(self, half: tuple, centre: tuple, colour: tuple) -> int:
+        """A static box (the counter, the floor) of ``half`` extents at ``centre``."""
+        collision = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=list(half), physicsClientId=self.client)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=list(half), rgbaColor=list(colour),
+                                      physicsClientId=self.client)
+        body = pb.createMultiBody(0, collision, visual, list(centre), physicsClientId=self.client)
+        pb.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=self.client)
+        return body
 
     def _unique_name(self, label: str) -> str:
         name, count = label, 1

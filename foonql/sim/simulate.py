@@ -140,7 +140,8 @@ def simulate_task_sequence(
     seed : int
         Equal seeds give equal runs.
     frames_dir : path, optional
-        Write PNG frames from a fixed camera here, every ``frame_every`` simulated seconds.
+        Write PNG frames (640x480) from a fixed camera here, every ``frame_every`` simulated
+        seconds, and an animated GIF of each step (``step_01.gif``, ...).
     library : MotionLibrary, optional
         The motion models (default: the library under ``motions/``).
     shapes : ShapeTable, optional
@@ -183,11 +184,13 @@ def simulate_task_sequence(
             for number, staged in enumerate(staging.steps, 1):
                 results.append(executor.run(staged) if unbuilt is None else
                                StepResult.not_simulated(staged, unbuilt))
+                if recorder is not None:
+                    recorder.end_step(number)
                 if progress is not None:
                     progress(number, len(staging.steps), results[-1])
             sim_time = scene.sim_time
     notes = tuple(dict.fromkeys(str(w.message) for w in caught if issubclass(w.category, UnknownShapeWarning)))
     for note in notes:
         warnings.warn(note, UnknownShapeWarning, stacklevel=2)
-    frames = tuple(str(path) for path in recorder.written) if recorder is not None else ()
+    frames = tuple(str(path) for path in (*recorder.written, *recorder.animations)) if recorder is not None else ()
     return SimulationRun(goal, tuple(results), sim_time, time.perf_counter() - wall_start, seed, notes, frames)

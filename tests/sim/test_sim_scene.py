@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import imageio.v3 as iio
 import numpy as np
 import pybullet as pb
 import pytest
@@ -56,3 +57,7 @@ def test_frames_are_png_files_from_the_software_renderer(tmp_path):
     assert len(recorder.written) == 3
     data = recorder.written[0].read_bytes()
     assert data.startswith(b"\x89PNG\r\n\x1a\n") and b"IHDR" in data[:16]
+    gif = recorder.end_step(1)
+    assert gif.name == "step_01.gif" and gif.read_bytes().startswith(b"GIF8")
+    assert iio.imread(gif).shape[1:] == (48, 64, 3)  # (pillow merges the identical frames of a still scene)
+    assert recorder.end_step(2) is None  # no frames since
