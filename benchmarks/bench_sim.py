@@ -3,11 +3,16 @@
 Run ``python benchmarks/bench_sim.py``. The 10 steps are the ham-and-cheese
 sandwich recipe (8 units) followed by the glass-of-water recipe (2 pours).
 The 10-step task runs 5 times (the runs are alike; this shared machine's speed is
-not): the median ratio, and the slowest and fastest. Prints the figures; asserts nothing.
+not): the median ratio of simulated seconds per wall second and per CPU second of
+the process (the second is stable on a loaded machine), with the slowest and
+fastest run, and the share of CPU time in pybullet's stepping and inverse
+kinematics (a profiled sixth run). Prints the figures; asserts nothing.
 """
 
 from __future__ import annotations
 
+import cProfile
+import pstats
 import statistics
 import sys
 import time
@@ -43,13 +48,32 @@ def main() -> None:
             setups.append(time.perf_counter() - start)
     print(f"scene set-up ({len(staging.placements)} objects, arm, table, 0.3 s of settling): "
           f"best {min(setups):.3f} s, worst {max(setups):.3f} s")
-    runs = [simulate_task_sequence(units, library=library, shapes=shapes) for _ in range(RUNS)]
-    run = runs[0]  # the runs are alike (one seed): only their wall time differs
+    runs, cpu = [], []
+    for _ in range(RUNS):
+        start = time.process_time()
+        runs.append(simulate_task_sequence(units, library=library, shapes=shapes))
+        cpu.append(time.process_time() - start)
+    run = runs[0]  # the runs are alike (one seed): only their wall and CPU times differ
     statuses = {status: run.count(status) for status in ("done", "failed", "not simulated")}
     ratios = sorted(each.speed_ratio for each in runs)
+    per_cpu = sorted(run.sim_time / seconds for seconds in cpu)
     print(f"{len(run.steps)}-step task: {run.sim_time:.1f} s simulated in {statistics.median(each.wall_time for each in runs):.2f} s "
-          f"wall (median of {RUNS}) -> ratio {statistics.median(ratios):.1f}x real time "
-          f"(slowest run {ratios[0]:.1f}x, fastest {ratios[-1]:.1f}x); {statuses}")
+          f"wall, {statistics.median(cpu):.2f} CPU s (medians of {RUNS})")
+    print(f"  per wall second: {statistics.median(ratios):.1f}x real time (slowest run {ratios[0]:.1f}x, fastest {ratios[-1]:.1f}x)")
+    print(f"  per CPU second:  {statistics.median(per_cpu):.1f}x real time (slowest run {per_cpu[0]:.1f}x, "
+          f"fastest {per_cpu[-1]:.1f}x); {statuses}")
+    for number, step in enumerate(run.steps, 1):
+        if step.status != "done":
+            print(f"  step {number} {step.motion}: {step.status}: {step.reason}")
+    profile = cProfile.Profile()
+    profile.runcall(simulate_task_sequence, units, library=library, shapes=shapes)
+    stats = pstats.Stats(profile)
+    total = sum(entry[2] for entry in stats.stats.values())
+    for name in ("stepSimulation", "calculateInverseKinematics", "getCameraImage"):
+        own = sum(entry[2] for key, entry in stats.stats.items() if name in key[2])
+        calls = sum(entry[1] for key, entry in stats.stats.items() if name in key[2])
+        if calls:
+            print(f"  {name}: {100 * own / total:.0f}% of the CPU time ({calls} calls)")
 
 
 if __name__ == "__main__":

@@ -198,7 +198,7 @@ class StepExecutor:
                               f"{task.moved!r} is not on the table any more")
         self.planned.clear()
         self.reached.clear()
-        self.scene.sleep(set(self.scene.objects) - {task.moved, task.target, *task.contents})
+        self.scene.keep_awake({task.moved, task.target, *task.contents})
         if task.skill in PROCESS_SKILLS:  # the hand presses the switch: it must collide with it
             return self._process(staged, task, start)
         bodies = (*self.scene.bodies(task.target), *self.scene.bodies(task.moved))

@@ -39,7 +39,7 @@ import pybullet as pb
 
 from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
-from foonql.sim.scene import KitchenScene
+from foonql.sim.scene import AT_REST, KitchenScene
 from foonql.sim.shapes import ShapeSpec
 from foonql.sim.skills import support_height
 
@@ -84,7 +84,7 @@ MIN_SCOOPED = 2
 """Spheres a scoop must carry."""
 
 _STACK_HEIGHT = 0.08
-STILL_SPEED = 0.05
+STILL_SPEED = AT_REST
 """An object moving slower than this (m/s) is at rest."""
 
 

@@ -140,8 +140,8 @@ class PandaArm:
     def reach(self, targets: Sequence[Pose], refinements: int = 3) -> tuple[float, int]:
         """How well the arm reaches ``targets`` in turn, from the home posture: the worst miss (m) and where.
 
-        The first target is solved as :meth:`solve_from_home` does, each
-        next one warm-started from the previous solution (as the arm would
+        The first two targets (a grasp's approach and the grasp) are solved
+        as :meth:`solve_from_home` does, each next one warm-started from the previous solution (as the arm would
         move through them) and refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
         disturbed. Returns the largest distance between a target and the
         grasp frame at its solution, and the index of that target.
@@ -149,8 +149,8 @@ class PandaArm:
         saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
         angles, worst, where = list(HOME_POSTURE), 0.0, 0
         for index, target in enumerate(targets):
-            for _ in range(refinements if index else 6):
-                angles = self._ik(target, angles if index else HOME_POSTURE, 20 if index else 50)
+            for _ in range(refinements if index > 1 else 6):  # the approach and the grasp: as solve_from_home
+                angles = self._ik(target, angles if index else HOME_POSTURE, 20 if index > 1 else 50)
                 self._set_joints(angles)
                 miss = math.dist(self.hand_pose().position, target.position)
                 if miss <= 0.003:

@@ -21,7 +21,12 @@ from foonql.sim.bodies import create_body, create_sphere_shapes, inner_radius
 from foonql.sim.robot import PandaArm, Pose
 from foonql.sim.shapes import ShapeSpec, ShapeTable, load_shape_table
 
-__all__ = ["SceneObject", "KitchenScene", "COUNTER_HALF_EXTENTS", "COUNTER_CENTRE"]
+__all__ = ["SceneObject", "KitchenScene", "COUNTER_HALF_EXTENTS", "COUNTER_CENTRE", "AT_REST", "DOZE_EVERY"]
+
+AT_REST = 0.05
+"""Speed (m/s) under which a body counts as at rest (and may sleep)."""
+DOZE_EVERY = 50
+"""Physics steps between two puttings to sleep of the bodies at rest (:meth:`KitchenScene.keep_awake`)."""
 
 COUNTER_HALF_EXTENTS = (0.55, 0.8, 0.45)
 """The kitchen counter's half extents (m): 1.1 m deep (x), 1.6 m wide (y), 0.9 m high; its top is z = 0."""
@@ -82,6 +87,8 @@ class KitchenScene:
         self.shapes = shapes if shapes is not None else load_shape_table()
         self.rng = np.random.default_rng(seed)
         self.objects: dict[str, SceneObject] = {}
+        self.awake: set[str] = set()
+        """Objects kept awake (:meth:`keep_awake`); every other one sleeps once at rest."""
         self.heat_on: dict[str, bool] = {}
         """Which appliances (stove, kettle) are switched on, by name."""
         self.temperatures: dict[str, float] = {}
@@ -210,18 +217,30 @@ class KitchenScene:
         obj = self.objects[name]
         return obj.spheres if obj.body is None else (obj.body,)
 
-    def sleep(self, names: set[str], below: float = 0.01) -> None:
-        """Wake every object outside ``names``; put those in ``names`` that move slower than ``below`` (m/s) to sleep.
+    def keep_awake(self, names: set[str]) -> None:
+        """Wake the objects of ``names`` (a step's own) and let every other one sleep once at rest.
 
-        A sleeping body costs the physics nothing until something touches
-        it: then it wakes and collides as usual (a knock moves it), so this
-        hides nothing. Bodies left awake fall asleep by themselves once still.
+        Every :data:`DOZE_EVERY` steps, each body of the other objects that
+        moves slower than :data:`AT_REST` is put to sleep. A sleeping body
+        costs the physics nothing until something touches it: then it wakes
+        and collides as usual (a knock moves it), so this hides nothing.
+        Bullet's own deactivation does not serve: spheres settled in a pile
+        jitter at up to 2 cm/s, and one awake body keeps every body it
+        touches awake.
         """
-        for name in self.objects:
+        self.awake = set(names)
+        for name in self.awake & set(self.objects):
+            for body in self.bodies(name):
+                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
+        self._doze()
+
+    def _doze(self) -> None:
+        for name in set(self.objects) - self.awake:
             for body in self.bodies(name):
                 speed = np.linalg.norm(pb.getBaseVelocity(body, physicsClientId=self.client)[0])
-                state = pb.ACTIVATION_STATE_SLEEP if name in names and speed < below else pb.ACTIVATION_STATE_WAKE_UP
-                pb.changeDynamics(body, -1, activationState=state, physicsClientId=self.client)
+                if speed < AT_REST:
+                    pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP,
+                                      physicsClientId=self.client)
 
     @property
     def sim_time(self) -> float:
@@ -233,6 +252,8 @@ class KitchenScene:
         for _ in range(count):
             pb.stepSimulation(physicsClientId=self.client)
             self.steps_taken += 1
+            if self.steps_taken % DOZE_EVERY == 0:
+                self._doze()
             for observer in self.observers:
                 observer(self)
 

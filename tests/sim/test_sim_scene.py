@@ -39,7 +39,7 @@ def test_a_sleeping_body_wakes_and_moves_when_something_hits_it():
     with KitchenScene() as scene:
         cup = scene.add_object("cup", (0.5, 0.2))
         scene.settle(0.3)
-        scene.sleep({cup.name})
+        scene.keep_awake(set())  # the cup is not in the step: it sleeps
         start = scene.pose(cup.name).position
         shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.03] * 3, physicsClientId=scene.client)
         box = pb.createMultiBody(1.0, shape, -1, [0.5, 0.0, 0.05], physicsClientId=scene.client)
