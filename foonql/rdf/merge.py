@@ -31,22 +31,35 @@ from foonql.rdf.iris import (
     motion_type_iri,
     node_iri,
     object_type_iri,
+    source_iri,
     state_type_iri,
     unit_iri,
 )
 from foonql.rdf.store import KnowledgeBase
 
-__all__ = ["MergeReport", "SourceInfo", "merge_subgraphs", "merge_units"]
+__all__ = ["MergeReport", "SourceInfo", "merge_subgraphs", "merge_units", "source_names"]
 
 _EXISTING = """SELECT ?iri WHERE {{ VALUES ?iri {{ {values} }} ?iri a ?class }}"""
 
 
 @dataclass(frozen=True, slots=True)
 class SourceInfo:
-    """What the store keeps of a source file: the videos it annotates and its unit count."""
+    """What the store keeps of a source file: the videos it annotates, its unit count and its identity.
+
+    A file is identified by its path relative to what was loaded and the
+    ``digest`` of its content, which make its ``iri``
+    (:func:`~foonql.rdf.iris.source_iri`): the same file loaded again is the
+    same source, two files of one name are two. Without an ``iri`` the
+    source is identified by its name alone.
+    """
 
     videos: tuple[str, ...] = ()
     units_read: int | None = None
+    digest: str | None = None
+    iri: str | None = None
+
+    def iri_for(self, name: str) -> str:
+        return self.iri or str(source_iri(name))
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,18 +74,63 @@ class MergeReport:
     sources: int
 
 
+_KINDS = ("object", "state", "motion")
+
+
 def _labels(network: FoonNetwork) -> dict[str, dict[str, int | None]]:
-    """Every object, state and motion label of the batch with its first index number."""
-    labels: dict[str, dict[str, int | None]] = {"object": {}, "state": {}, "motion": {}}
+    """Every object, state and motion label of the batch with its first index number.
+
+    A label seen only as an ingredient or related object (which carry no
+    number) takes the number of its own object line wherever that comes.
+    """
+    labels: dict[str, dict[str, int | None]] = {kind: {} for kind in _KINDS}
+    items: list[str] = []
+
+    def note(kind: str, label: str, number: int | None) -> None:
+        if labels[kind].get(label) is None:
+            labels[kind][label] = number
+
     for unit in network:
-        labels["motion"].setdefault(unit.motion.motion_type, unit.motion.motion_id)
+        note("motion", unit.motion.motion_type, unit.motion.motion_id)
         for node in (*unit.input_nodes, *unit.output_nodes):
-            labels["object"].setdefault(node.label, node.object_id)
+            note("object", node.label, node.object_id)
             for state in node.states:
-                labels["state"].setdefault(state.label, state.state_id)
-                for item in (*state.ingredients, *([state.related] if state.related else [])):
-                    labels["object"].setdefault(item, None)
+                note("state", state.label, state.state_id)
+                items += state.ingredients
+                if state.related:
+                    items.append(state.related)
+    for item in items:
+        labels["object"].setdefault(item, None)
     return labels
+
+
+def _numbered(labels: dict[str, int | None], new: list[str], used: set[int]) -> dict[str, int]:
+    """Index numbers for the ``new`` labels: their own where no other label has it, else fresh ones.
+
+    ``used`` holds the numbers of the labels already stored; fresh numbers
+    count up from the largest number in use, so they clash with none.
+    """
+    taken = set(used)
+    numbers: dict[str, int] = {}
+    for label in new:
+        number = labels[label]
+        if number is not None and number not in taken:
+            numbers[label] = number
+            taken.add(number)
+    fresh = max(taken, default=0) + 1
+    for label in new:
+        if label not in numbers:
+            numbers[label] = fresh
+            fresh += 1
+    return numbers
+
+
+def _used_numbers(kb: KnowledgeBase) -> dict[str, set[int]]:
+    """The index numbers the store's object, state and motion types already hold."""
+    used: dict[str, set[int]] = {kind: set() for kind in _KINDS}
+    for cls, number in kb.named_select("label_ids"):
+        used[cls.rsplit("#", 1)[-1].removesuffix("Type").lower()].add(int(number))
+    return used
 
 
 def _existing(kb: KnowledgeBase, iris: Iterable[str]) -> set[str]:
@@ -81,6 +139,30 @@ def _existing(kb: KnowledgeBase, iris: Iterable[str]) -> set[str]:
     if not values:
         return set()
     return {str(row[0]) for row in kb.query(_EXISTING.format(values=values))}
+
+
+def source_names(kb: KnowledgeBase, files: Iterable[tuple[str, str]]) -> list[str]:
+    """The name each file ``(relative path, content digest)`` goes by in ``kb``.
+
+    A file the store already holds keeps its stored name; otherwise its name
+    is its path, followed by the start of its digest when another source
+    (stored, or earlier in ``files``) already has that name.
+    """
+    try:
+        stored = dict(kb.named_select("read_source_names"))
+    except StoreError as error:
+        raise MergeError(f"merge aborted, nothing changed: {error}") from error
+    taken = set(stored.values())
+    names = []
+    for path, digest in files:
+        iri = str(source_iri(path, digest))
+        name = stored.get(iri)
+        if name is None:
+            name = path if path not in taken else f"{path} [{digest[:8]}]"
+            stored[iri] = name
+            taken.add(name)
+        names.append(name)
+    return names
 
 
 def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeReport:
@@ -102,6 +184,9 @@ def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeRe
 def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, SourceInfo]) -> MergeReport:
     """Merge the unique units of ``batch``, read from ``sources``, into ``kb`` in one update."""
     units = {str(unit_iri(unit)): unit for unit in batch}
+    source_iris = {name: info.iri_for(name) for name, info in sources.items()}
+    for name in batch.sources() - source_iris.keys():
+        source_iris[name] = str(source_iri(name))
     nodes = {str(node_iri(node)): node for node in batch.object_nodes(3).values()}
     labels = _labels(batch)
     type_iris = {
@@ -110,7 +195,8 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
         for label in labels[kind]
     }
     try:
-        known = _existing(kb, [*units, *nodes, *type_iris.values()])
+        known = _existing(kb, [*units, *nodes, *type_iris.values(), *source_iris.values()])
+        used = _used_numbers(kb)
         sequence = kb.unit_count()
         triples_before = kb.triple_count()
     except StoreError as error:
@@ -118,19 +204,21 @@ def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, Sou
 
     lines: list[str] = []
     for name, info in sources.items():
-        lines += source_lines(name, info.videos, info.units_read)
-    for (kind, label), iri in type_iris.items():
-        if iri not in known:
-            lines += type_lines(kind, label, labels[kind][label])
+        if source_iris[name] not in known:
+            lines += source_lines(source_iris[name], name, info.videos, info.units_read, info.digest)
+    for kind in _KINDS:
+        new = [label for label in labels[kind] if type_iris[(kind, label)] not in known]
+        for label, number in _numbered(labels[kind], new, used[kind]).items():
+            lines += type_lines(kind, label, number)
     new_nodes = [node for iri, node in nodes.items() if iri not in known]
     for node in new_nodes:
         lines += node_lines(node)
     added = 0
     for iri, unit in units.items():
         if iri in known:
-            lines += (provenance_line(iri, name) for name in sorted(unit.sources))
+            lines += (provenance_line(iri, source_iris[name]) for name in sorted(unit.sources))
         else:
-            lines += unit_lines(unit, iri, sequence + added)
+            lines += unit_lines(unit, iri, sequence + added, source_iris)
             added += 1
     try:
         kb.update(BASE + "INSERT DATA {\n" + "\n".join(lines) + "\n}")
