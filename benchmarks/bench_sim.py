@@ -22,6 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from foonql.formats import read_foon  # noqa: E402
+from foonql.kb import recipes_dir  # noqa: E402
 from foonql.motion import default_library  # noqa: E402
 from foonql.sim import (  # noqa: E402
     KitchenScene,
@@ -31,7 +32,7 @@ from foonql.sim import (  # noqa: E402
     stage_units,
 )
 
-RECIPES = ROOT / "recipes"
+RECIPES = recipes_dir()
 RUNS = 5
 
 

@@ -22,9 +22,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from foonql.formats import read_foon  # noqa: E402
+from foonql.kb import recipes_dir  # noqa: E402
 from foonql.sim import simulate_task_sequence, write_report  # noqa: E402
 
-RECIPES = ROOT / "recipes"
+RECIPES = recipes_dir()
 
 
 def _cause(step) -> str:

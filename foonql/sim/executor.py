@@ -44,6 +44,7 @@ from foonql.sim.outcomes import (
     check_poured,
     carried_spheres,
     check_scooped,
+    check_spread,
     check_stirred,
     piece_positions,
     to_local,
@@ -79,8 +80,8 @@ _SAFE_HEIGHT = 0.3
 _APPROACH = 0.08
 _LONGEST_TRANSIT = 1.5
 _LOWEST = -0.05
-_TOOL_SKILLS = ("stir", "mix", "scoop", "chop")
-_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01, "chop": 0.06}
+_TOOL_SKILLS = ("stir", "mix", "scoop", "chop", "spread")
+_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01, "chop": 0.06, "spread": 0.04}
 _GRASP_TOLERANCE = 0.03
 _HAND_TURN = -math.pi / 2
 _JOINT_SPEED = 1.0
@@ -134,7 +135,7 @@ def _tool_tilt(skill: str) -> Pose:
     edge, its handle along -x: its strokes (which advance along y) cut
     planes across the object.
     """
-    elevation, turn = TOOL_ELEVATION[skill], (0.0 if skill == "scoop" else math.pi)
+    elevation, turn = TOOL_ELEVATION[skill], (0.0 if skill in ("scoop", "spread") else math.pi)
     return Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, -elevation, turn))))
 
 
@@ -452,6 +453,9 @@ class StepExecutor:
             outcome = check_scooped(carried, spheres)
         elif task.skill == "chop":
             outcome = self._cut(task, tips, heading)
+        elif task.skill == "spread":
+            scene.settle(0.3)
+            outcome = check_spread(scene, self.carried.pop(task.moved, ()), task.target)
         elif before is not None:
             outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:

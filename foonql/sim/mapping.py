@@ -21,7 +21,8 @@ from foonql.sim.shapes import ShapeTable
 
 __all__ = ["SKILLS", "HEAT_SOURCES", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
-SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", *LID_SKILLS, *PROCESS_SKILLS)
+SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", "spread", *LID_SKILLS,
+          *PROCESS_SKILLS)
 """Canonical motion types and processes the kitchen executes."""
 
 HEAT_SOURCES = ("stove", "oven", "burner", "hot plate", "microwave", "toaster", "grill")
@@ -106,6 +107,8 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
         return _map_pour(unit, skill, moved, passive, shapes)
     if skill == "chop":
         return _map_cut(moved, passive, shapes)
+    if skill == "spread":
+        return _map_spread(moved, passive, shapes)
     return _map_tool(skill, moved, passive, shapes)
 
 
@@ -168,6 +171,16 @@ def _map_cut(moved: list[ObjectNode], passive: list[ObjectNode], shapes: ShapeTa
     if item is None:
         return Unmapped("no rigid ingredient among the inputs to cut")
     return StepTask("chop", knife, item)
+
+
+def _map_spread(moved: list[ObjectNode], passive: list[ObjectNode], shapes: ShapeTable) -> StepTask | Unmapped:
+    tool = _first(moved, shapes, ("utensil",))
+    if tool is None:
+        return Unmapped("no utensil among the moved inputs to spread with")
+    surface = _first(passive, shapes, ("ingredient", "surface", "container"))
+    if surface is None:
+        return Unmapped("nothing among the inputs to spread on")
+    return StepTask("spread", tool, surface)
 
 
 def _map_tool(skill: str, moved: list[ObjectNode], passive: list[ObjectNode],

@@ -59,6 +59,7 @@ __all__ = [
     "check_poured",
     "check_stirred",
     "check_scooped",
+    "check_spread",
     "carried_spheres",
     "piece_positions",
     "inside_container",
@@ -274,6 +275,19 @@ def carried_spheres(scene: KitchenScene, tool: str, contents: tuple[str, ...]) -
     carried = (np.abs(local[:, 0]) <= half_x) & (np.abs(local[:, 1]) <= half_y) & \
         (local[:, 2] >= 0.0) & (local[:, 2] <= height + 0.02)
     return tuple(body for body, inside in zip(bodies, carried) if inside), len(bodies)
+
+
+def check_spread(scene: KitchenScene, bodies: tuple[int, ...], target: str) -> Outcome:
+    """Do at least :data:`MIN_SCOOPED` of the spheres a tool carried (``bodies``) lie on top of ``target``?"""
+    low, high = pb.getAABB(scene.objects[target].body, physicsClientId=scene.client)
+    points = np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0] for body in bodies]
+                      or np.zeros((0, 3)))
+    on = (points[:, 0] >= low[0]) & (points[:, 0] <= high[0]) & (points[:, 1] >= low[1]) & \
+        (points[:, 1] <= high[1]) & (points[:, 2] >= high[2] - 0.01) & (points[:, 2] <= high[2] + 0.05)
+    count = int(on.sum())
+    cause = "the tool carried nothing to spread" if not bodies else \
+        f"fewer than {MIN_SCOOPED} of the {len(bodies)} carried spheres lie on the target"
+    return Outcome.judged(count >= MIN_SCOOPED, {"spheres_on_target": count, "spheres_carried": len(bodies)}, cause)
 
 
 def check_scooped(carried: tuple[int, ...], spheres: int) -> Outcome:

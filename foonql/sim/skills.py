@@ -62,10 +62,15 @@ BLADE_CLEARANCE = 0.002
 """Height (m) of the knife's edge over the object's support at the bottom of a stroke."""
 LID_CLEARANCE = 0.005
 """Metres over the rim (cover) or the table (uncover) at which a lid is let go."""
+SPREAD_TILT = math.radians(40)
+"""How far (rad) a spreading spoon is tipped, open tip down, over what it spreads on (it is carried tipped back)."""
+SPREAD_HEIGHT = 0.012
+"""Height (m) of a spreading spoon's tip over the top of what it spreads on."""
 SCOOP_DEPTH = 0.003
 """Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
 
-TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20), "chop": 0.0}
+TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20), "chop": 0.0,
+                  "spread": math.radians(-6)}
 """Elevation (rad) of a tool's handle over the horizontal at the start of each tool skill."""
 
 SCOOP_TILTS = (math.radians(12), math.radians(-6))
@@ -158,6 +163,9 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     if skill in ("cover", "uncover"):  # the lid's bottom onto the rim, or onto the table spot given as the target
         lift = rim + LID_CLEARANCE if skill == "cover" else centre[2] + LID_CLEARANCE
         return {len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(lift)}}
+    if skill == "spread":
+        return _spread_constraints(first, target, centre, centre[2] + target.extent[2] + SPREAD_HEIGHT,
+                                   TOOL_ELEVATION["spread"] - SPREAD_TILT)
     if skill == "chop":
         return _chop_constraints(first, target, centre, centre[2] + BLADE_CLEARANCE)
     goal = centre.copy()
@@ -242,6 +250,31 @@ def _chop_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
     scale = min(1.0, half / spread) if spread > 0 else 1.0
     return {k + 1: {"x": float(centre[0] + dx * scale), "y": float(centre[1] + dy * scale), "z": float(bottom)}
             for k, (dx, dy) in zip(lows, offsets)}
+
+
+def _spread_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
+                        height: float, theta: float) -> dict[int, dict[str, float]]:
+    """A spread's key constraints: its low strokes drawn over the target's top at ``height``, tipped to ``theta``.
+
+    The samples within 1 cm of the first trajectory's lowest (after the
+    free lead-in) keep their horizontal offsets from their centroid, scaled
+    down to 40% of the target's half width, about its centre;
+    :data:`STIR_POINTS` of them are constrained, the tool's task-frame
+    theta at ``theta`` (its bowl tipped over the target so its load slides
+    out).
+    """
+    low = np.flatnonzero(first[:, 2] <= first[:, 2].min() + 0.01)
+    low = low[low >= len(first) * STIR_LEAD_IN]
+    if not len(low):
+        low = np.array([int(np.argmin(first[:, 2]))])
+    offsets = first[low, :2] - first[low, :2].mean(axis=0)
+    spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
+    half = 0.2 * min(target.extent[0], target.extent[1])
+    scale = min(1.0, half / spread) if spread > 0 else 1.0
+    picked = np.linspace(0, len(low) - 1, min(STIR_POINTS, len(low))).round().astype(int)
+    return {int(low[k]) + 1: {"x": float(centre[0] + offsets[k, 0] * scale),
+                              "y": float(centre[1] + offsets[k, 1] * scale), "z": float(height),
+                              "theta": float(theta)} for k in picked}
 
 
 def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, centre: np.ndarray, base: float,

@@ -162,11 +162,11 @@ class _Stager:
         if moved == target and task.skill not in PROCESS_SKILLS:
             return Unmapped(f"{task.moved.label!r} would be moved with respect to itself")
         source = target if task.skill in ("scoop", "stir", "mix", "heat") else moved
-        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop", "switch on",
+        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop", "spread", "switch on",
                                                                   "switch off") else ()
-        if task.skill in ("pour", "sprinkle") and not contents:
+        if task.skill in ("pour", "sprinkle", "spread") and not contents:
             contents = self.scooped.pop(source, ())  # what a spoon took in a scoop
-        if task.skill in ("pour", "sprinkle", "scoop") and not contents:
+        if task.skill in ("pour", "sprinkle", "scoop", "spread") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
         outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)
         return SceneTask(task.skill, moved, target, contents, outputs)
