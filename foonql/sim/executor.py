@@ -163,21 +163,27 @@ class StepExecutor:
         self.lam = lam
         self.substeps = max(1, round(_SAMPLE_PERIOD / scene.time_step))
         self.placed: dict[str, int] = {}
+        self.following: SceneTask | None = None
+        self.kept: tuple[str, Pose] | None = None
+        """The tool the hand kept after a scoop for the next step, and where it lay on the table."""
         self.carried: dict[str, tuple[int, ...]] = {}
         """The spheres each spoon took in its last scoop (what a pour from it pours)."""
         self.planned: list[tuple[float, float, float]] = []
         self.reached: list[tuple[float, float, float]] = []
 
-    def run(self, staged: StagedStep) -> StepResult:
+    def run(self, staged: StagedStep, following: StagedStep | None = None) -> StepResult:
         """Execute one staged step and return its result.
 
         A step the kitchen cannot carry through (one of
         :data:`STEP_FAILURES` is raised) is reported as not simulated with
         the error as the reason and the simulated time it used; the hand
         has let go and gone home, the arm collides with the step's bodies
-        again, and the run goes on.
+        again, and the run goes on. When ``following`` (the next step) pours
+        or spreads with the spoon a scoop used, the hand keeps the spoon
+        and its load, lifted, instead of putting it back.
         """
         start = self.scene.sim_time
+        self.following = following.task if following is not None and isinstance(following.task, SceneTask) else None
         try:
             return self._run(staged, start)
         except STEP_FAILURES as exc:
@@ -209,12 +215,14 @@ class StepExecutor:
             try:
                 outcome = self._execute("pick-and-place" if task.skill in LID_SKILLS else motion, task)
             finally:
-                if self.arm.held is not None:
-                    self._let_go()
-                self._move_joints(HOME_POSTURE)
+                if self.kept is None:
+                    if self.arm.held is not None:
+                        self._let_go()
+                    self._move_joints(HOME_POSTURE)
         finally:
             for body in bodies:
-                self.arm.set_collisions(body, True)
+                if body != self.arm.held:
+                    self.arm.set_collisions(body, True)
         path = check_path(np.array(self.planned).reshape(-1, 3), np.array(self.reached).reshape(-1, 3))
         measurements = {**outcome.measurements, **path.measurements}
         status = "done" if outcome.done and path.done else "failed"
@@ -347,16 +355,23 @@ class StepExecutor:
         samples = [*range(0, len(path), _REACH_EVERY), len(path) - 1]
         return poses + [_pose_of(path[k]).compose(to_hand) for k in samples]
 
-    def _choose_grasp(self, motion: str, task: SceneTask, pose: Pose) -> tuple[Grasp, dict] | Outcome:
+    def _choose_grasp(self, motion: str, task: SceneTask, pose: Pose,
+                      hand: Pose | None = None) -> tuple[Grasp, dict] | Outcome:
         """The first grasp whose key poses the arm reaches (by inverse kinematics), with its worst miss and rank.
 
-        When none does the step fails before the arm moves, with the best
-        grasp's miss: a pose that failed the check is never driven.
+        With ``hand`` the body is held already (by the hand there): only
+        each grasp's frame and lift count. When none is reachable the step
+        fails before the arm moves, with the best grasp's miss: a pose that
+        failed the check is never driven.
         """
         best = (math.inf, 0, 0)
         grasps = self._grasps(task, pose)
+        if hand is not None:
+            starts = [pose if task.skill in _TOOL_SKILLS else pose.compose(grasp.frame_in_body) for grasp in grasps]
+            grasps = [Grasp(start, start.inverse().compose(hand), grasp.frame_in_body, grasp.lift)
+                      for start, grasp in zip(starts, grasps) if grasp.lift is not None]
         for tried, grasp in enumerate(grasps, 1):
-            poses = self._key_poses(motion, task, grasp)
+            poses = self._key_poses(motion, task, grasp)[2 if hand is not None else 0:]
             miss, where = self.arm.reach(poses)
             if miss <= REACH_TOLERANCE:
                 return grasp, {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
@@ -383,21 +398,25 @@ class StepExecutor:
         scene, arm = self.scene, self.arm
         moved = scene.objects[task.moved]
         body_pose = scene.pose(task.moved)
-        choice = self._choose_grasp(motion, task, body_pose)
+        kept, self.kept = self.kept, None
+        holding = kept is not None and kept[0] == task.moved and arm.held == moved.body
+        if holding:
+            body_pose = kept[1]  # it goes back where it lay before the scoop
+        choice = self._choose_grasp(motion, task, scene.pose(task.moved), arm.hand_pose() if holding else None)
         if isinstance(choice, Outcome):
             return choice
         grasp_choice, reach = choice
         frame_in_body = grasp_choice.frame_in_body
-        grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
-        above = grasp.compose(Pose((0.0, 0.0, -_APPROACH)))
-        self.move_to(above)
-        self._line(grasp)
-        miss = self._settle_at(grasp)
-        if miss > _GRASP_TOLERANCE:
-            return Outcome(False, {"grasp_error_m": round(miss, 4)},
-                           f"the hand missed its grasp by {miss:.3f} m (tolerance {_GRASP_TOLERANCE} m)")
-        arm.grasp(moved.body)
-        scene.settle(0.1)
+        if not holding:
+            grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
+            self.move_to(grasp.compose(Pose((0.0, 0.0, -_APPROACH))))
+            self._line(grasp)
+            miss = self._settle_at(grasp)
+            if miss > _GRASP_TOLERANCE:
+                return Outcome(False, {"grasp_error_m": round(miss, 4)},
+                               f"the hand missed its grasp by {miss:.3f} m (tolerance {_GRASP_TOLERANCE} m)")
+            arm.grasp(moved.body)
+            scene.settle(0.1)
         held = scene.pose(task.moved).compose(frame_in_body)
         to_hand = held.inverse().compose(arm.hand_pose())
         if grasp_choice.lift is not None:
@@ -412,7 +431,7 @@ class StepExecutor:
             self._pass_through(task, False)
         tips = self.follow([_pose_of(v).compose(to_hand) for v in path], task.moved,
                             None if cutting else task.target, record=True)
-        outcome = self._outcome(task, tips, before, body_pose.compose(frame_in_body).compose(to_hand),
+        outcome = self._outcome(task, tips, before, body_pose, body_pose.compose(frame_in_body).compose(to_hand),
                                 pb.getEulerFromQuaternion(held.orientation)[2])
         return Outcome(outcome.done, {**outcome.measurements, **reach}, outcome.cause)
 
@@ -432,9 +451,12 @@ class StepExecutor:
         pieces = split(self.scene, task.target, offsets, normal) if offsets else len(self.scene.bodies(task.target))
         return check_cut(pieces, expected, offsets)
 
-    def _outcome(self, task: SceneTask, tips: np.ndarray, before: np.ndarray | None, put_back: Pose,
-                 heading: float) -> Outcome:
+    def _outcome(self, task: SceneTask, tips: np.ndarray, before: np.ndarray | None, table_pose: Pose,
+                 put_back: Pose, heading: float) -> Outcome:
         """Finish the step (let go, or put the container or tool back at ``put_back``) and check its outcome.
+
+        ``table_pose`` is where the moved body lay before the step (a spoon
+        the next step uses is kept, to go back there afterwards).
 
         ``tips`` are the moved body's positions during the motion (in the
         target's frame; in the world for a cut, whose knife had ``heading``).
@@ -451,6 +473,12 @@ class StepExecutor:
             carried, spheres = carried_spheres(scene, task.moved, task.contents)
             self.carried[task.moved] = carried
             outcome = check_scooped(carried, spheres)
+            following = self.following
+            if following is not None and following.moved == task.moved and following.skill in ("pour", "spread"):
+                here = self.arm.hand_pose()  # keep the spoon and its load for the next step
+                self._line(Pose((here.position[0], here.position[1], here.position[2] + 0.08), here.orientation))
+                self.kept = (task.moved, table_pose)
+                return outcome
         elif task.skill == "chop":
             outcome = self._cut(task, tips, heading)
         elif task.skill == "spread":

@@ -182,7 +182,8 @@ def simulate_task_sequence(
             executor = StepExecutor(scene, library)
             results = []
             for number, staged in enumerate(staging.steps, 1):
-                results.append(executor.run(staged) if unbuilt is None else
+                following = staging.steps[number] if number < len(staging.steps) else None
+                results.append(executor.run(staged, following) if unbuilt is None else
                                StepResult.not_simulated(staged, unbuilt))
                 if recorder is not None:
                     recorder.end_step(number)

@@ -42,7 +42,7 @@ def test_motion_without_model_and_motion_the_kitchen_cannot_do_are_not_simulated
     assert all(isinstance(step.task, Unmapped) for step in staging.steps)
     assert "No motion model for 'crack'" in reasons[0]
     assert "no rigid ingredient among the inputs to cut" in reasons[1]
-    assert "no way to execute 'spread'" in reasons[2]
+    assert "nothing in the scene's 'knife' to spread" in reasons[2]  # nothing scooped onto it before
 
 
 def test_a_slice_moves_the_knife_through_the_ingredient_and_knows_the_output_state():
