@@ -32,6 +32,7 @@ MAX_CUTS = 3
 """At most this many cut planes per step (the pieces are picked one by one later)."""
 
 _GAP = 0.002
+_EDGE = 0.004
 _HALVED = ("halved", "cut in half", "split")
 
 
@@ -46,8 +47,8 @@ def cut_offsets(scene: KitchenScene, name: str, edges: np.ndarray, normal: np.nd
     ``edges`` (N, 3) are the blade edge's world positions during the motion;
     a run of consecutive samples under :data:`CUT_DEPTH` of the object's
     height and inside its footprint is one stroke, cutting at its mean
-    offset. Offsets closer than a quarter of the object's width to one
-    already taken are dropped; at most ``most`` are kept, nearest the centre
+    offset. Offsets within 4 mm of the object's side, or closer than a
+    sixth of its width to one already taken, are dropped; at most ``most`` are kept, nearest the centre
     first.
     """
     centre, bottom, top, half = _extent(scene, name, normal)
@@ -62,7 +63,7 @@ def cut_offsets(scene: KitchenScene, name: str, edges: np.ndarray, normal: np.nd
             offsets.append(float(along[run].mean()))
     kept: list[float] = []
     for offset in sorted(offsets, key=abs):
-        if len(kept) < most and all(abs(offset - other) >= half / 2 for other in kept):
+        if len(kept) < most and abs(offset) < half - _EDGE and all(abs(offset - other) >= half / 3 for other in kept):
             kept.append(offset)
     return sorted(kept)
 
@@ -95,7 +96,7 @@ def split(scene: KitchenScene, name: str, offsets: list[float], normal: np.ndarr
         half_along = float(np.abs((high - low)[:2] / 2) @ np.abs(normal[:2]))
         length = float(np.abs((high - low)[:2]) @ np.abs(np.array([-normal[1], normal[0]])))
         here = float((middle[:2] - centre[:2]) @ normal[:2])
-        planes = [o - here for o in offsets if abs(o - here) < half_along - 0.004]
+        planes = [o - here for o in offsets if abs(o - here) < half_along - _EDGE]
         if not planes:
             if not obj.pieces:
                 pieces.append(SceneObject(f"{name} piece", obj.label, obj.spec, body=body))

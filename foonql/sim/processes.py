@@ -5,8 +5,8 @@ have no motion model (nothing is moved along a demonstrated path); the
 kitchen still executes them, each with a physical effect and a check of it:
 
 - ``switch on`` / ``switch off`` (:data:`PROCESSES` maps the labels): the
-  hand presses the appliance's switch, on its top 3 cm in from its corner
-  nearest the arm, 1 cm down into it; the appliance's heat state changes
+  hand presses the appliance's switch, on its top 3 cm in from a corner
+  (the nearest the arm it reaches), 1 cm down into it; the appliance's heat state changes
   only when the hand touched it (pybullet's contact points), and the step
   is done only then;
 - ``heat`` (boil, heat, cook, simmer, fry, ...): the container's contents
@@ -109,34 +109,40 @@ def process_skill(motion: str) -> str | None:
     return PROCESSES.get(normalize_label(motion))
 
 
-def _switch_point(scene: KitchenScene, name: str) -> tuple[tuple[float, float, float], float]:
-    """Where an appliance's switch is, and the hand's heading there.
+def _switch_points(scene: KitchenScene, name: str) -> list[tuple[tuple[float, float, float], float]]:
+    """Where an appliance's switch may be pressed, nearest the arm first, and the hand's heading at each.
 
-    The switch is on the appliance's top, :data:`_SWITCH_INSET` in from both
-    edges of its corner nearest the arm (clear of a pot standing in the
-    middle); the hand's long side lies across the line from the middle to it.
+    The points are on the appliance's top, :data:`_SWITCH_INSET` in from both
+    edges at each corner (clear of a pot standing in the middle); the hand's
+    long side lies across the line from the middle to the point.
     """
     low, high = (np.array(corner) for corner in pb.getAABB(scene.objects[name].body, physicsClientId=scene.client))
     centre = (low + high) / 2
-    corner = np.array([low[0] if abs(low[0]) < abs(high[0]) else high[0],
-                       low[1] if abs(low[1]) < abs(high[1]) else high[1]])
-    inwards = np.sign(centre[:2] - corner)
-    x, y = corner + inwards * _SWITCH_INSET
-    heading = math.atan2(y - centre[1], x - centre[0])
-    return (float(x), float(y), float(high[2])), heading
+    points = []
+    for cx in (low[0], high[0]):
+        for cy in (low[1], high[1]):
+            corner = np.array([cx, cy])
+            x, y = corner + np.sign(centre[:2] - corner) * _SWITCH_INSET
+            points.append(((float(x), float(y), float(high[2])), math.atan2(y - centre[1], x - centre[0])))
+    return sorted(points, key=lambda point: math.hypot(*point[0][:2]))
 
 
 def press_switch(executor: StepExecutor, task: SceneTask) -> Outcome:
     """Press the switch of appliance ``task.moved`` (:data:`PRESS_DEPTH` into its top); set its heat state if touched."""
     scene, arm, depth = executor.scene, executor.arm, PRESS_DEPTH
-    (x, y, top), heading = _switch_point(scene, task.moved)
-    hand = tuple(pb.multiplyTransforms((0, 0, 0), pb.getQuaternionFromEuler((0.0, 0.0, heading)), (0, 0, 0),
-                                       HAND_DOWN)[1])
-    over, into = Pose((x, y, top + 0.08), hand), Pose((x, y, top - depth), hand)
-    miss, _ = arm.reach([over, into])
+    best = None
+    for (x, y, top), heading in _switch_points(scene, task.moved):
+        hand = tuple(pb.multiplyTransforms((0, 0, 0), pb.getQuaternionFromEuler((0.0, 0.0, heading)), (0, 0, 0),
+                                           HAND_DOWN)[1])
+        over, into = Pose((x, y, top + 0.08), hand), Pose((x, y, top - depth), hand)
+        miss, _ = arm.reach([over, into])
+        best = min(best or (miss, over, into), (miss, over, into), key=lambda choice: choice[0])
+        if miss <= REACH_TOLERANCE:
+            break
+    miss, over, into = best
     if miss > REACH_TOLERANCE:
         return Outcome(False, {"reach_miss_m": round(miss, 4)},
-                       f"out of reach: the switch of {task.moved!r} is missed by {miss:.3f} m")
+                       f"out of reach: every switch point of {task.moved!r} is missed, the best by {miss:.3f} m")
     executor.move_to(over)
     body = scene.objects[task.moved].body
     touched = False
