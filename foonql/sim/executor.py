@@ -90,6 +90,7 @@ _REACH_EVERY = 5
 _POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 180))
 _POUR_LIFT = 0.02
 _SPOON_POUR_BACK = 0.06
+_SPOON_CARRY_TILT = math.radians(12)
 _TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
 _ROUND = ("round_container", "cylinder", "sphere")
 _PLACING = ("pick-and-place", *LID_SKILLS)
@@ -307,7 +308,8 @@ class StepExecutor:
         The motion's frame points along the spoon's open tip (its -x), so the
         pour's tilt tips the bowl out over its tip. The spoon is carried to
         :data:`_SPOON_POUR_BACK` short of the target's centre, seen from the
-        arm (then from each of :data:`_TOOL_SWINGS` round it), over its rim.
+        arm (then from each of :data:`_TOOL_SWINGS` round it), over its rim,
+        its open tip raised by :data:`_SPOON_CARRY_TILT` so its load stays in.
         """
         frame_in_body = Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, 0.0, math.pi))))
         frame = pose.compose(frame_in_body)
@@ -319,7 +321,7 @@ class StepExecutor:
             heading = outwards + swing
             spot = (target[0] - _SPOON_POUR_BACK * math.cos(heading), target[1] - _SPOON_POUR_BACK * math.sin(heading),
                     rim)
-            lift = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+            lift = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, -_SPOON_CARRY_TILT, heading))))
             for turn in (0.0, math.pi):
                 hand = pose.compose(Pose(grasp_offset(spec, False), _turned(HAND_DOWN, turn)))
                 grasps.append(Grasp(frame, frame.inverse().compose(hand), frame_in_body, lift))

@@ -91,10 +91,12 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
     moved, passive = _moved_and_passive(unit)
     if skill == "heat":
         return _map_heat(unit, shapes)
+    if skill in ("switch on", "switch off"):  # the appliance, whether or not it is marked as moving
+        appliance = next((node for node in unit.input_nodes if node.label in HEAT_SOURCES), None) \
+            or (moved or list(unit.input_nodes) or [None])[0]
+        return StepTask(skill, appliance, appliance) if appliance else Unmapped(f"nothing to {skill}")
     if not moved:
         return Unmapped("no input has motion identifier 1, so nothing is moved")
-    if skill in ("switch on", "switch off"):
-        return StepTask(skill, moved[0], moved[0])
     if skill in LID_SKILLS:
         lid = next((node for node in moved if "lid" in node.label), moved[0])
         holder = _first([node for node in unit.input_nodes if node is not lid], shapes, ("container",))
