@@ -89,6 +89,7 @@ _LEAD_IN = 0.1
 _REACH_EVERY = 5
 _POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 180))
 _POUR_LIFT = 0.02
+_POUR_GAP = 0.03
 _SPOON_POUR_BACK = 0.06
 _SPOON_CARRY_TILT = math.radians(12)
 _TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
@@ -165,6 +166,7 @@ class StepExecutor:
         self.substeps = max(1, round(_SAMPLE_PERIOD / scene.time_step))
         self.placed: dict[str, int] = {}
         self.following: SceneTask | None = None
+        self.piece_by_piece = False
         self.kept: tuple[str, Pose] | None = None
         """The tool the hand kept after a scoop for the next step, and where it lay on the table."""
         self.carried: dict[str, tuple[int, ...]] = {}
@@ -241,8 +243,12 @@ class StepExecutor:
 
     def _place_pieces(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
         """A pick-and-place of an object cut in pieces: each piece in turn; done when every one is."""
-        results = [self._run(replace(staged, task=replace(task, moved=piece)), self.scene.sim_time)
-                   for piece in self.scene.objects[task.moved].pieces]
+        self.piece_by_piece = True
+        try:
+            results = [self._run(replace(staged, task=replace(task, moved=piece)), self.scene.sim_time)
+                       for piece in self.scene.objects[task.moved].pieces]
+        finally:
+            self.piece_by_piece = False
         placed = sum(result.status == "done" for result in results)
         failed = next((result for result in results if result.status != "done"), None)
         measurements = {"pieces": len(results), "pieces_placed": placed,
@@ -260,9 +266,11 @@ class StepExecutor:
         such frame. The hand holds it on the frame's -y or +y wall, pointing
         across it, so that the pour's tilt about y turns only the wrist:
         first on the wall from which the hand points most nearly away from
-        the arm's base, then on the other; first where the container
-        stands, then lifted and carried round its target by each of
-        :data:`_POUR_TURNS` (the same distance from it) before the motion.
+        the arm's base, then on the other. The container is lifted and carried
+        over the counter (clear of what stands there) to just beside its
+        target (their footprints :data:`_POUR_GAP` apart), first on the side
+        it stands on, then round the target by each of :data:`_POUR_TURNS`,
+        so the pour's own motion sweeps little of the counter.
         Other skills hold the body from above, the hand turned 0 or 180
         degrees about its approach (a round body also 90 degrees either way):
         a tool in its own frame, lifted over its container, its heading as it
@@ -287,19 +295,21 @@ class StepExecutor:
             return self._spoon_pours(task, pose, spec)
         away = (pose.position[0] - target[0], pose.position[1] - target[1])
         bearing, distance = math.atan2(away[1], away[0]), math.hypot(*away)
+        beside = min(distance, spec.footprint_radius + self.scene.objects[task.target].spec.footprint_radius
+                     + _POUR_GAP)
         outwards = math.atan2(pose.position[1], pose.position[0])
         grasps = []
         for turn in _POUR_TURNS:
             side = bearing + turn
-            spot = (target[0] + distance * math.cos(side), target[1] + distance * math.sin(side),
-                    pose.position[2] + (0.0 if turn == 0.0 else _POUR_LIFT))
+            spot = (target[0] + beside * math.cos(side), target[1] + beside * math.sin(side),
+                    pose.position[2] + _POUR_LIFT)
             heading = side + math.pi
             frame = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
             here = Pose(pose.position, frame.orientation)
             first = -1 if math.cos(heading + math.pi / 2 - outwards) >= 0.0 else 1
             x, y, z = grasp_offset(spec, True)
             grasps += [Grasp(here, Pose((x, -wall * y, z), _hand_across(wall)), pose.inverse().compose(here),
-                             None if turn == 0.0 else frame) for wall in (first, -first)]
+                             frame) for wall in (first, -first)]
         return grasps
 
     def _spoon_pours(self, task: SceneTask, pose: Pose, spec: ShapeSpec) -> list[Grasp]:
@@ -518,7 +528,7 @@ class StepExecutor:
         goal = self._free_spot(task) if task.skill == "uncover" else self.scene.pose(task.target)
         keys = key_constraints(task.skill, first, self.scene.objects[task.moved].spec, target.spec,
                                to_task.compose(goal), self.placed.get(task.target, 0),
-                               None if stack is None else stack - held.position[2])
+                               None if stack is None else stack - held.position[2], self.piece_by_piece)
         path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
         if task.skill == "chop":  # the knife is lifted over the object: its approach is not needed
             path = path[max(0, stroke_start(first) - round(len(path) * _LEAD_IN)):]

@@ -47,7 +47,7 @@ SIDE_GRASP = ("pour", "sprinkle")
 
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
-LIP_CLEARANCE = {"pour": 0.03, "sprinkle": -0.02}
+LIP_CLEARANCE = {"pour": 0.03, "sprinkle": 0.01}
 SPRINKLE_TILT = 1.9
 """The shaker's tilt (rad, past horizontal) while it shakes: the demonstrations' 1.2 rad keeps an open shaker's grains in."""
 STIR_MARGIN = 0.012
@@ -100,11 +100,15 @@ def support_height(spec: ShapeSpec) -> float:
     return spec.extent[2]
 
 
-def place_offset(spec: ShapeSpec, already_there: int) -> tuple[float, float]:
-    """Where in a target the next item goes: its centre, then around a ring of 40% its inner radius."""
+def place_offset(spec: ShapeSpec, already_there: int, side_by_side: bool = False) -> tuple[float, float]:
+    """Where in a target the next item goes: its centre, then around a ring of 40% its inner radius.
+
+    Items put on a flat target are stacked at its centre, unless ``side_by_side``
+    (the pieces of a cut object): then on a ring of 20% its footprint.
+    """
     if already_there == 0:
         return (0.0, 0.0)
-    ring = 0.4 * inner_radius(spec) if spec.is_container else 0.0
+    ring = 0.4 * inner_radius(spec) if spec.is_container else (0.2 * spec.footprint_radius if side_by_side else 0.0)
     angle = 2.0 * math.pi * (already_there - 1) / 5.0
     return (ring * math.cos(angle), ring * math.sin(angle))
 
@@ -130,7 +134,8 @@ def _key_point(skill: str, values: np.ndarray, t: int, moved: ShapeSpec) -> np.n
 
 
 def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, target_pose: Pose,
-                    already_there: int = 0, stack_top: float | None = None) -> dict[int, dict[str, float]]:
+                    already_there: int = 0, stack_top: float | None = None,
+                    side_by_side: bool = False) -> dict[int, dict[str, float]]:
     """The key-time constraints ``{t: {degree: value}}`` (1-based t) of one step.
 
     The degrees are ``"x"``, ``"y"``, ``"z"`` (positions in metres; pour and
@@ -154,6 +159,8 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
         Height (in the target's frame, like ``target_pose``) of the top of
         the items lying on the target; a pick-and-place puts the object down
         over them, not into them.
+    side_by_side : bool
+        Put the object beside those already on a flat target (pieces), not on them.
     """
     centre = np.array(target_pose.position, dtype=float)
     rim = centre[2] + target.extent[2]
@@ -173,7 +180,7 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
         goal[2] = base + 0.025
         return _stir_constraints(first, target, goal, rim)
     if skill == "pick-and-place":
-        dx, dy = place_offset(target, already_there)
+        dx, dy = place_offset(target, already_there, side_by_side)
         goal += np.array([dx, dy, 0.0])
         goal[2] = base + 0.015 if stack_top is None or stack_top <= base else stack_top
     else:

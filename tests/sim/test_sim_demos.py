@@ -55,7 +55,7 @@ def test_tomato_salad_all_simulated_steps_done(recipes_dir):
         run = simulate_task_sequence(_units(recipes_dir, "tomato_salad"))
     _assert_all_simulated_done(run)
     skills = {step.skill for step in run.steps if step.status == "done"}
-    assert skills == {"pick-and-place", "pour", "sprinkle", "mix"}
+    assert skills == {"pick-and-place", "chop", "pour", "sprinkle", "mix"}
     assert run.warnings == ("no shape for 'basil' in the shape table; a generic box stands in",)
 
 
