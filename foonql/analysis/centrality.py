@@ -41,11 +41,21 @@ import numpy as np
 import scipy.sparse as sp
 
 from foonql.analysis.projection import adjacency_matrix, projection
-from foonql.choices import CENTRALITY_DIRECTIONS, CENTRALITY_MEASURES
+from foonql.choices import (
+    ANALYSIS_LEVEL,
+    ANALYSIS_TOP,
+    CENTRALITY_BOTTOM,
+    CENTRALITY_DIRECTION,
+    CENTRALITY_DIRECTIONS,
+    CENTRALITY_MEASURES,
+)
 from foonql.errors import AnalysisError, FoonValueError
 from foonql.rdf import KnowledgeBase
 
 __all__ = [
+    "DEFAULT_LEVEL",
+    "DEFAULT_TOP",
+    "DEFAULT_BOTTOM",
     "MEASURES",
     "DIRECTIONS",
     "KATZ_FRACTION",
@@ -59,6 +69,10 @@ __all__ = [
 MEASURES = CENTRALITY_MEASURES
 DIRECTIONS = CENTRALITY_DIRECTIONS
 KATZ_FRACTION = 0.5
+
+DEFAULT_LEVEL = ANALYSIS_LEVEL
+DEFAULT_TOP = ANALYSIS_TOP
+DEFAULT_BOTTOM = CENTRALITY_BOTTOM
 _DENSE_BELOW = 64
 _ZERO = 1e-12
 
@@ -225,8 +239,9 @@ def rank_rows(G: nx.DiGraph, scores: dict[str, float], measure: str,
     return rows
 
 
-def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = 1, top: int | None = 10,
-               bottom: int = 0, direction: str = "undirected") -> list[CentralityRow]:
+def centrality(kb: KnowledgeBase, measure: str = "degree", level: int = DEFAULT_LEVEL,
+               top: int | None = DEFAULT_TOP, bottom: int = DEFAULT_BOTTOM,
+               direction: str = CENTRALITY_DIRECTION) -> list[CentralityRow]:
     """The most (and least) central objects of ``kb`` by ``measure`` at hierarchy ``level``.
 
     Computed on :func:`~foonql.analysis.projection.projection` (cached per
