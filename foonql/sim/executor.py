@@ -30,7 +30,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pybullet as pb
 
-from foonql.errors import FoonqlError
+from foonql.errors import FoonqlError, SimulationError
 from foonql.motion import MotionLibrary, generate_motion
 from foonql.motion.demonstrations import minimum_jerk
 from foonql.sim.bodies import grasp_offset
@@ -49,7 +49,7 @@ from foonql.sim.outcomes import (
     piece_positions,
     to_local,
 )
-from foonql.sim.processes import LID_SKILLS, PROCESS_SKILLS, heat_contents, press_switch
+from foonql.sim.processes import LID_SKILLS, MODEL_OF, PROCESS_SKILLS, heat_contents, press_switch
 from foonql.sim.report import StepResult
 from foonql.sim.robot import HAND_DOWN, HOME_POSTURE, REACH_TOLERANCE, Pose
 from foonql.sim.scene import KitchenScene
@@ -94,7 +94,7 @@ _SPOON_POUR_BACK = 0.06
 _SPOON_CARRY_TILT = math.radians(12)
 _TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
 _ROUND = ("round_container", "cylinder", "sphere")
-_PLACING = ("pick-and-place", *LID_SKILLS)
+_PLACING = ("pick-and-place", "crack", *LID_SKILLS)
 
 
 @dataclass(frozen=True, slots=True)
@@ -216,7 +216,7 @@ class StepExecutor:
             self.arm.set_collisions(body, False)
         try:
             try:
-                outcome = self._execute("pick-and-place" if task.skill in LID_SKILLS else motion, task)
+                outcome = self._execute(MODEL_OF.get(task.skill, motion), task)
             finally:
                 if self.kept is None:
                     if self.arm.held is not None:
@@ -447,6 +447,22 @@ class StepExecutor:
                                 pb.getEulerFromQuaternion(held.orientation)[2])
         return Outcome(outcome.done, {**outcome.measurements, **reach}, outcome.cause)
 
+    def _crack(self, task: SceneTask) -> Outcome:
+        """Crack the held egg where it is: it gives way to its contents' spheres, which fall; check they land inside."""
+        scene = self.scene
+        egg = scene.objects.pop(task.moved)
+        where = pb.getBasePositionAndOrientation(egg.body, physicsClientId=scene.client)[0]
+        self.arm.release()
+        pb.removeBody(egg.body, physicsClientId=scene.client)
+        for name in task.contents:
+            made = scene.add_contents(name.split("#")[0], task.target, at=tuple(where))
+            if made.name != name:
+                raise SimulationError(f"staged {name!r} became {made.name!r}")
+        scene.settle(1.0)
+        outcome = check_poured(scene, task.contents, task.target, None)
+        self._line(Pose(tuple(np.add(self.arm.hand_pose().position, (0.0, 0.0, 0.1))), self.arm.hand_pose().orientation))
+        return outcome
+
     def _pass_through(self, task: SceneTask, collide: bool) -> None:
         """Let the held knife pass through the bodies of the object it cuts (or collide with them again)."""
         knife = self.scene.objects[task.moved].body
@@ -474,6 +490,8 @@ class StepExecutor:
         target's frame; in the world for a cut, whose knife had ``heading``).
         """
         scene = self.scene
+        if task.skill == "crack":
+            return self._crack(task)
         if task.skill in _PLACING:
             self._let_go()
             scene.settle_until_still(task.moved, STILL_SPEED, 0.5, at_most=1.5)

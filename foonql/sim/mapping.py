@@ -21,7 +21,7 @@ from foonql.sim.shapes import ShapeTable
 
 __all__ = ["SKILLS", "HEAT_SOURCES", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
-SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", "spread", *LID_SKILLS,
+SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", "spread", "crack", *LID_SKILLS,
           *PROCESS_SKILLS)
 """Canonical motion types and processes the kitchen executes."""
 
@@ -97,6 +97,12 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
         return StepTask(skill, appliance, appliance) if appliance else Unmapped(f"nothing to {skill}")
     if not moved:
         return Unmapped("no input has motion identifier 1, so nothing is moved")
+    if skill == "crack":
+        egg = _first(moved, shapes, ("ingredient",))
+        bowl = _first(passive, shapes, ("container",))
+        if egg is None or bowl is None:
+            return Unmapped("a crack needs a moved ingredient and a container to crack it into")
+        return StepTask("crack", egg, bowl)
     if skill in LID_SKILLS:
         lid = next((node for node in moved if "lid" in node.label), moved[0])
         holder = _first([node for node in unit.input_nodes if node is not lid], shapes, ("container",))

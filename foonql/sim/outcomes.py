@@ -162,21 +162,21 @@ def check_covered(scene: KitchenScene, lid: str, container: str, covered: bool) 
     return Outcome.judged(done, figures, "the lid is not off the container on the table")
 
 
-def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, source: str,
+def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, source: str | None,
                  released_only: bool = False, bodies: tuple[int, ...] | None = None) -> Outcome:
     """What fraction of the pieces of ``contents`` ended in ``target`` (and how many stayed in ``source``)?
 
     With ``released_only`` (a sprinkle) the fraction is of the pieces that
     left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
     ``bodies`` restricts the pieces to those (what a spoon carried); none
-    fails.
+    fails. Without a ``source`` (an egg cracked) every piece counts as released.
     """
     if bodies is not None and not bodies:
         return Outcome(False, {"fraction_in_target": 0.0, "pieces": 0, "in_target": 0, "left_in_source": 0},
                        f"{source!r} carries nothing to pour")
     points = piece_positions(scene, contents) if bodies is None else \
         np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0] for body in bodies])
-    in_source = inside_container(scene, source, points, margin=0.02)
+    in_source = inside_container(scene, source, points, margin=0.02) if source else np.zeros(len(points), bool)
     inside = inside_container(scene, target, points, margin=0.02) & ~in_source
     left = int(in_source.sum())
     released = len(points) - left if released_only else len(points)

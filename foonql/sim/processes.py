@@ -43,6 +43,7 @@ __all__ = [
     "PROCESSES",
     "PROCESS_SKILLS",
     "LID_SKILLS",
+    "MODEL_OF",
     "STATE_TEMPERATURES",
     "ROOM_TEMPERATURE",
     "BURNER_POWER",
@@ -60,16 +61,20 @@ PROCESSES = {
     "turn on": "switch on", "switch on": "switch on", "turn off": "switch off", "switch off": "switch off",
     "boil": "heat", "heat": "heat", "cook": "heat", "simmer": "heat", "fry": "heat", "bake": "heat",
     "toast": "heat", "warm": "heat", "melt": "heat", "reheat": "heat",
+    "crack": "crack", "break": "crack",
     "cover": "cover", "put on lid": "cover", "uncover": "uncover", "remove lid": "uncover", "take off lid": "uncover",
 }
 """FOON motion labels without a motion model of their own the kitchen executes, by skill.
 
-``cover`` and ``uncover`` move a lid by the pick-and-place model
-(:data:`LID_SKILLS`); the others are processes (:data:`PROCESS_SKILLS`).
+``cover`` and ``uncover`` move a lid, ``crack`` an egg over a bowl, by the
+pick-and-place model (:data:`MODEL_OF`); the others are processes
+(:data:`PROCESS_SKILLS`).
 """
 
 PROCESS_SKILLS = ("switch on", "switch off", "heat")
 LID_SKILLS = ("cover", "uncover")
+MODEL_OF = {"cover": "pick-and-place", "uncover": "pick-and-place", "crack": "pick-and-place"}
+"""The motion model a skill without one of its own moves by."""
 
 STATE_TEMPERATURES = {"boiling": 100.0, "boiled": 100.0, "cooked": 90.0, "partly cooked": 70.0, "fried": 120.0,
                       "hot": 60.0, "heated": 50.0, "warm": 40.0, "melted": 35.0, "toasted": 150.0,

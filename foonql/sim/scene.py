@@ -153,15 +153,22 @@ class KitchenScene:
         self.objects[obj.name] = obj
         return obj
 
-    def add_contents(self, label: str, container: str, count: int | None = None) -> SceneObject:
-        """Fill the container named ``container`` with the spheres of pourable ``label``."""
+    def add_contents(self, label: str, container: str, count: int | None = None,
+                     at: tuple[float, float, float] | None = None) -> SceneObject:
+        """Fill the container named ``container`` with the spheres of pourable ``label``.
+
+        With ``at`` the spheres start in a small cluster there instead (an
+        egg's contents where it was cracked, falling into the container).
+        """
         spec = self.shapes.lookup(label)
         if not spec.is_pourable:
             raise SimulationError(f"{label!r} is not pourable in the shape table")
         holder = self.objects[container]
         count = spec.count if count is None else count
-        frame = self.pose(container)
+        frame = self.pose(container) if at is None else Pose(at)
         centres = self._fill_positions(spec.radius, holder.spec, count)
+        if at is not None:
+            centres = [(0.4 * x, 0.4 * y, z) for x, y, z in centres]
         world = [frame.compose(Pose(centre)).position for centre in centres]
         collision, visual = create_sphere_shapes(spec, self.client)
         spheres = pb.createMultiBody(spec.mass, collision, visual, batchPositions=world,

@@ -96,6 +96,8 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
         spots[p.name] = (x, y, bearing)
     held: dict[str, int] = {}
     for placement in staging.placements:
+        if placement.by_step:
+            continue
         spec = scene.shapes.lookup(placement.label)
         if placement.holder is None:
             x, y, bearing = spots[placement.name]

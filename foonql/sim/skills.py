@@ -60,6 +60,8 @@ CHOP_STROKE = 0.07
 """Metres over its lowest sample within which a chop's knife is taken to be stroking."""
 BLADE_CLEARANCE = 0.002
 """Height (m) of the knife's edge over the object's support at the bottom of a stroke."""
+CRACK_HEIGHT = 0.05
+"""Metres over a bowl's rim at which an egg is cracked (its bottom)."""
 LID_CLEARANCE = 0.005
 """Metres over the rim (cover) or the table (uncover) at which a lid is let go."""
 SPREAD_TILT = math.radians(40)
@@ -167,8 +169,8 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     base = centre[2] + support_height(target)
     if skill == "scoop":
         return _scoop_constraints(first, moved, centre, base, rim)
-    if skill in ("cover", "uncover"):  # the lid's bottom onto the rim, or onto the table spot given as the target
-        lift = rim + LID_CLEARANCE if skill == "cover" else centre[2] + LID_CLEARANCE
+    if skill in ("cover", "uncover", "crack"):  # a lid onto the rim or the table spot given; an egg over the rim
+        lift = {"cover": rim + LID_CLEARANCE, "uncover": centre[2] + LID_CLEARANCE, "crack": rim + CRACK_HEIGHT}[skill]
         return {len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(lift)}}
     if skill == "spread":
         return _spread_constraints(first, target, centre, centre[2] + target.extent[2] + SPREAD_HEIGHT,

@@ -29,11 +29,16 @@ _SIDE_REACH = 0.52
 
 @dataclass(frozen=True, slots=True)
 class Placement:
-    """A body to create: its scene ``name``, FOON ``label``, and the body it starts in or on."""
+    """A body to create: its scene ``name``, FOON ``label``, and the body it starts in or on.
+
+    ``by_step`` placements are created by a step (an egg's contents when it
+    is cracked), not when the kitchen is built.
+    """
 
     name: str
     label: str
     holder: str | None = None
+    by_step: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -87,13 +92,13 @@ class _Stager:
         self.inside: dict[str, str] = {}
         self.scooped: dict[str, tuple[str, ...]] = {}
 
-    def _new(self, label: str, holder: str | None) -> str:
+    def _new(self, label: str, holder: str | None, by_step: bool = False) -> str:
         taken = {p.name for p in self.result.placements}
         name, count = label, 1
         while name in taken:
             count += 1
             name = f"{label}#{count}"
-        self.result.placements.append(Placement(name, label, holder))
+        self.result.placements.append(Placement(name, label, holder, by_step))
         self.latest[label] = name
         if holder is not None:
             self.inside[name] = holder
@@ -169,6 +174,13 @@ class _Stager:
         if task.skill in ("pour", "sprinkle", "scoop", "spread") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
         outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)
+        if task.skill == "crack":  # what comes out of the egg: the pourable outputs, made by the step
+            known = {p.label for p in self.result.placements}
+            contents = tuple(self._new(node.label, target, by_step=True) for node in unit.output_nodes
+                             if node.label not in known and self.shapes.find(node.label) is not None
+                             and self.shapes.lookup(node.label).is_pourable)
+            if not contents:
+                return Unmapped(f"no pourable output to crack {task.moved.label!r} into")
         return SceneTask(task.skill, moved, target, contents, outputs)
 
     def _carry_over(self, unit: FunctionalUnit, names: dict[tuple, str], task: SceneTask | Unmapped) -> None:

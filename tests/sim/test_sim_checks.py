@@ -139,3 +139,21 @@ def test_a_press_that_stops_over_the_switch_does_not_switch_the_stove_on(recipes
 def _hot_chocolate(recipes_dir, *numbers):
     units = list(read_foon(recipes_dir / "hot_chocolate.txt").units)
     return [units[number - 1] for number in numbers]
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("shift, done", [(0.0, True), (0.2, False)])
+def test_an_egg_cracked_over_the_bowl_fills_it_and_one_cracked_beside_it_does_not(recipes_dir, monkeypatch,
+                                                                                   shift, done):
+    aimed = executor.key_constraints
+
+    def beside(*args, **kwargs):  # 0.2: the egg is carried 20 cm beside the bowl
+        keys = aimed(*args, **kwargs)
+        return {t: {d: v + (shift if d == "y" else 0.0) for d, v in pose.items()} for t, pose in keys.items()}
+
+    monkeypatch.setattr(executor, "key_constraints", beside)
+    crack = list(read_foon(recipes_dir / "scrambled_eggs.txt").units)[0]
+    (step,) = simulate_task_sequence([crack]).steps
+    assert step.skill == "crack" and step.status == ("done" if done else "failed"), step
+    assert step.measurements["pieces"] > 0
+    assert (step.measurements["fraction_in_target"] >= 0.8) is done

@@ -34,15 +34,28 @@ def test_motion_without_model_and_motion_the_kitchen_cannot_do_are_not_simulated
     egg = ObjectNode("egg", (State("whole"),))
     bowl = ObjectNode("bowl", (State("empty"),))
     knife = ObjectNode("knife", (State("clean"),))
-    crack = _unit("crack", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
+    crack = _unit("squeeze", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
     slice_ = _unit("slice", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
     spread = _unit("spread", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
     staging = stage_units([crack, slice_, spread], default_library(), load_shape_table())
     reasons = [step.task.reason for step in staging.steps]
     assert all(isinstance(step.task, Unmapped) for step in staging.steps)
-    assert "No motion model for 'crack'" in reasons[0]
+    assert "No motion model for 'squeeze'" in reasons[0]
     assert "no rigid ingredient among the inputs to cut" in reasons[1]
     assert "nothing in the scene's 'knife' to spread" in reasons[2]  # nothing scooped onto it before
+
+
+def test_a_crack_with_no_pourable_output_is_not_simulated_and_one_with_it_makes_it_by_the_step():
+    egg = ObjectNode("egg", (State("whole"),))
+    bowl = ObjectNode("bowl", (State("empty"),))
+    inside = ObjectNode("egg white and yolk", (State("in", related="bowl"),))
+    bare = _unit("crack", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
+    full = _unit("crack", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(inside, False)])
+    first, = stage_units([bare], default_library(), load_shape_table()).steps
+    assert "no pourable output to crack 'egg' into" in first.task.reason
+    staging = stage_units([full], default_library(), load_shape_table())
+    assert staging.steps[0].task.contents == ("egg white and yolk",)
+    assert [(p.name, p.by_step) for p in staging.placements][-1] == ("egg white and yolk", True)
 
 
 def test_a_slice_moves_the_knife_through_the_ingredient_and_knows_the_output_state():
