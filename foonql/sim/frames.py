@@ -22,8 +22,8 @@ from foonql.sim.scene import KitchenScene
 
 __all__ = ["FrameRecorder", "write_png", "CAMERA_TARGET", "CAMERA_EYE", "GIF_FRAME_SECONDS"]
 
-GIF_FRAME_SECONDS = 0.1
-"""How long each frame shows in a step's GIF (frames every 0.25 simulated s play 2.5 times as fast)."""
+GIF_FRAME_SECONDS = 0.2
+"""How long each frame shows in a step's GIF (frames every 0.5 simulated s play 2.5 times as fast)."""
 
 CAMERA_EYE = (1.05, -0.75, 0.65)
 """Where the fixed camera stands, in metres (in front of the arm, to its right, above)."""
@@ -61,7 +61,7 @@ class FrameRecorder:
         (width, height) in pixels.
     """
 
-    def __init__(self, folder: str | Path, every: float = 0.25, size: tuple[int, int] = (640, 480)):
+    def __init__(self, folder: str | Path, every: float = 0.5, size: tuple[int, int] = (640, 480)):
         self.folder = Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
         self.every = every

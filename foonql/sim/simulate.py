@@ -124,7 +124,7 @@ def simulate_task_sequence(
     goal: str | None = None,
     seed: int = 0,
     frames_dir: str | Path | None = None,
-    frame_every: float = 0.25,
+    frame_every: float = 0.5,
     library: MotionLibrary | None = None,
     shapes: ShapeTable | None = None,
     positions: Mapping[str, tuple[float, float]] | None = None,
