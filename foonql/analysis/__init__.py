@@ -10,6 +10,7 @@ Learning", IROS 2016, section "Analysis of FOON".
 """
 
 from foonql.analysis.centrality import (
+    CONVENTIONS,
     DEFAULT_BOTTOM,
     DEFAULT_LEVEL,
     DEFAULT_TOP,
@@ -24,7 +25,7 @@ from foonql.analysis.centrality import (
 )
 from foonql.analysis.classify import UTENSILS_FILE, UtensilRule, object_kind, read_utensil_rule, utensil_rule
 from foonql.analysis.drawing import MAX_UNITS, draw_units, layered_layout, select_units, unit_graph
-from foonql.analysis.frequency import COUNTS, FREQUENCY_KINDS, frequency
+from foonql.analysis.frequency import COMPOSITES, COUNTS, FREQUENCY_KINDS, composite_counts, frequency
 from foonql.analysis.plots import KIND_COLOURS, check_figure_path, plot_centrality, plot_frequency
 from foonql.analysis.projection import (
     adjacency_matrix,
@@ -35,6 +36,8 @@ from foonql.analysis.projection import (
 )
 
 __all__ = [
+    "COMPOSITES",
+    "CONVENTIONS",
     "DEFAULT_BOTTOM",
     "DEFAULT_LEVEL",
     "DEFAULT_TOP",
@@ -52,6 +55,7 @@ __all__ = [
     "centralities",
     "check_figure_path",
     "centrality",
+    "composite_counts",
     "draw_units",
     "frequency",
     "katz_alpha",

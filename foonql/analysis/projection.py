@@ -42,8 +42,8 @@ def _node_keys(kb: KnowledgeBase, level: int) -> tuple[dict[str, str], dict[str,
         names = {iri: object_label for iri, _, object_label in nodes}
     else:
         states: dict[str, set[str]] = defaultdict(set)
-        for iri, _position, state_label, *_ in kb.named_select("read_states"):
-            states[iri].add(state_label)
+        for iri, _position, state_label, _label_id, related in kb.named_select("read_states"):
+            states[iri].add(f"{state_label} [{related}]" if related else state_label)
         names = {
             iri: f"{object_label} ({', '.join(sorted(states[iri]))})" if states.get(iri) else object_label
             for iri, _, object_label in nodes
@@ -55,11 +55,14 @@ def _node_keys(kb: KnowledgeBase, level: int) -> tuple[dict[str, str], dict[str,
 def _build(kb: KnowledgeBase, level: int, rule: UtensilRule) -> nx.DiGraph:
     names, objects = _node_keys(kb, level)
     units: dict[tuple[str, str], set[str]] = defaultdict(set)
+    loops: set[str] = set()
     for unit, source, target in kb.named_select("analysis_node_pairs"):
         edge = (names[source], names[target])
         if edge[0] != edge[1]:
             units[edge].add(unit)
-    graph = nx.DiGraph(level=level)
+        else:
+            loops.add(edge[0])
+    graph = nx.DiGraph(level=level, self_loops=tuple(sorted(loops)))
     for name in sorted(objects):
         graph.add_node(name, object=objects[name], kind=rule.kind(objects[name]))
     graph.add_edges_from((source, target, {"units": len(ids)}) for (source, target), ids in units.items())
@@ -74,7 +77,7 @@ def projection(kb: KnowledgeBase, level: int = 1) -> nx.DiGraph:
     kb : KnowledgeBase
         The store to read.
     level : int
-        1 (object types), 2 (types with state labels) or 3 (object nodes).
+        1 (object types), 2 (types with their states and related objects) or 3 (object nodes).
 
     Returns
     -------
@@ -87,7 +90,8 @@ def projection(kb: KnowledgeBase, level: int = 1) -> nx.DiGraph:
         ``units``, how many units do. Self-loops (an object among both the
         inputs and the outputs of a unit, at the level) are left out. Every
         object node of the store is a node, joined to others or not.
-        ``graph.graph["level"]`` is the level.
+        ``graph.graph["level"]`` is the level, ``graph.graph["self_loops"]``
+        the objects left out of a self-loop (which the reference tools' degree counts).
 
     Examples
     --------

@@ -2,8 +2,9 @@
 
 :class:`KitchenScene` is a context manager owning one pybullet client in
 DIRECT mode (no display, no GPU); every pybullet call passes its
-``physicsClientId``. The table top is the plane z = 0 and the arm stands at
-the origin facing +x. Time advances only through :meth:`KitchenScene.step`,
+``physicsClientId``. The kitchen counter (:data:`COUNTER_HALF_EXTENTS`) has
+its top at z = 0, over a floor 0.9 m below; the arm stands on it at the
+origin facing +x. Time advances only through :meth:`KitchenScene.step`,
 by a fixed time step, so a run is repeatable for a given seed.
 """
 
@@ -20,10 +21,17 @@ from foonql.sim.bodies import create_body, create_sphere_shapes, inner_radius
 from foonql.sim.robot import PandaArm, Pose
 from foonql.sim.shapes import ShapeSpec, ShapeTable, load_shape_table
 
-__all__ = ["SceneObject", "KitchenScene", "TABLE_HALF_EXTENTS"]
+__all__ = ["SceneObject", "KitchenScene", "COUNTER_HALF_EXTENTS", "COUNTER_CENTRE", "AT_REST", "DOZE_EVERY"]
 
-TABLE_HALF_EXTENTS = (1.2, 1.2, 0.03)
-_DYNAMIC_FILTER = (1, -1)
+AT_REST = 0.05
+"""Speed (m/s) under which a body counts as at rest (and may sleep)."""
+DOZE_EVERY = 50
+"""Physics steps between two puttings to sleep of the bodies at rest (:meth:`KitchenScene.keep_awake`)."""
+
+COUNTER_HALF_EXTENTS = (0.55, 0.8, 0.45)
+"""The kitchen counter's half extents (m): 1.1 m deep (x), 1.6 m wide (y), 0.9 m high; its top is z = 0."""
+COUNTER_CENTRE = (0.45, 0.0, -0.45)
+"""Where the counter's centre is: the arm stands 10 cm in from its back edge, facing +x."""
 
 
 @dataclass(slots=True)
@@ -32,7 +40,9 @@ class SceneObject:
 
     ``name`` is unique in the scene (``bread``, ``bread#2``); ``label`` is the
     FOON object label it stands for. Pourable contents have no ``body`` but
-    ``spheres``, and name the ``container`` they started in.
+    ``spheres``, and name the ``container`` they started in. An object cut
+    into pieces has no ``body`` either: its ``pieces`` name the objects of
+    its pieces, whose bodies are its ``spheres``.
     """
 
     name: str
@@ -42,6 +52,7 @@ class SceneObject:
     spheres: tuple[int, ...] = ()
     container: str | None = None
     contents: list[str] = field(default_factory=list)
+    pieces: tuple[str, ...] = ()
 
 
 class KitchenScene:
@@ -76,6 +87,12 @@ class KitchenScene:
         self.shapes = shapes if shapes is not None else load_shape_table()
         self.rng = np.random.default_rng(seed)
         self.objects: dict[str, SceneObject] = {}
+        self.awake: set[str] = set()
+        """Objects kept awake (:meth:`keep_awake`); every other one sleeps once at rest."""
+        self.heat_on: dict[str, bool] = {}
+        """Which appliances (stove, kettle) are switched on, by name."""
+        self.temperatures: dict[str, float] = {}
+        """The temperature (C) of each heated container's contents, by container name."""
         self.steps_taken = 0
         self.observers: list[Callable[[KitchenScene], None]] = []
         self.client: int = -1
@@ -108,13 +125,18 @@ class KitchenScene:
         pb.setPhysicsEngineParameter(fixedTimeStep=self.time_step, numSolverIterations=self.solver_iterations,
                                      deterministicOverlappingPairs=1, enableConeFriction=0,
                                      contactBreakingThreshold=0.002, physicsClientId=client)
-        half = list(TABLE_HALF_EXTENTS)
-        collision = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=client)
-        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=[0.55, 0.4, 0.3, 1],
-                                      physicsClientId=client)
-        self.table = pb.createMultiBody(0, collision, visual, [0.4, 0, -half[2]], physicsClientId=client)
-        pb.changeDynamics(self.table, -1, lateralFriction=0.8, physicsClientId=client)
+        self.table = self._slab(COUNTER_HALF_EXTENTS, COUNTER_CENTRE, (0.55, 0.4, 0.3, 1))
+        self._slab((3.0, 3.0, 0.01), (0.4, 0.0, -2 * COUNTER_HALF_EXTENTS[2] - 0.01), (0.35, 0.35, 0.38, 1))
         self.arm = PandaArm(client)
+
+    def _slab(self, half: tuple, centre: tuple, colour: tuple) -> int:
+        """A static box (the counter, the floor) of ``half`` extents at ``centre``."""
+        collision = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=list(half), physicsClientId=self.client)
+        visual = pb.createVisualShape(pb.GEOM_BOX, halfExtents=list(half), rgbaColor=list(colour),
+                                      physicsClientId=self.client)
+        body = pb.createMultiBody(0, collision, visual, list(centre), physicsClientId=self.client)
+        pb.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=self.client)
+        return body
 
     def _unique_name(self, label: str) -> str:
         name, count = label, 1
@@ -131,15 +153,22 @@ class KitchenScene:
         self.objects[obj.name] = obj
         return obj
 
-    def add_contents(self, label: str, container: str, count: int | None = None) -> SceneObject:
-        """Fill the container named ``container`` with the spheres of pourable ``label``."""
+    def add_contents(self, label: str, container: str, count: int | None = None,
+                     at: tuple[float, float, float] | None = None) -> SceneObject:
+        """Fill the container named ``container`` with the spheres of pourable ``label``.
+
+        With ``at`` the spheres start in a small cluster there instead (an
+        egg's contents where it was cracked, falling into the container).
+        """
         spec = self.shapes.lookup(label)
         if not spec.is_pourable:
             raise SimulationError(f"{label!r} is not pourable in the shape table")
         holder = self.objects[container]
         count = spec.count if count is None else count
-        frame = self.pose(container)
+        frame = self.pose(container) if at is None else Pose(at)
         centres = self._fill_positions(spec.radius, holder.spec, count)
+        if at is not None:
+            centres = [(0.4 * x, 0.4 * y, z) for x, y, z in centres]
         world = [frame.compose(Pose(centre)).position for centre in centres]
         collision, visual = create_sphere_shapes(spec, self.client)
         spheres = pb.createMultiBody(spec.mass, collision, visual, batchPositions=world,
@@ -147,7 +176,8 @@ class KitchenScene:
         spheres = tuple(spheres) if isinstance(spheres, (list, tuple)) else (spheres,)
         for sphere in spheres:
             pb.changeDynamics(sphere, -1, lateralFriction=spec.friction, rollingFriction=0.0001,
-                              spinningFriction=0.0001, restitution=0.0, physicsClientId=self.client)
+                              spinningFriction=0.0001, restitution=0.0,
+                              activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
         obj = SceneObject(self._unique_name(label), label, spec, spheres=spheres, container=container)
         self.objects[obj.name] = obj
         holder.contents.append(obj.name)
@@ -171,8 +201,17 @@ class KitchenScene:
         return centres
 
     def pose(self, name: str) -> Pose:
-        """The pose of the frame of the body called ``name`` (its bottom centre; a spoon's tip)."""
-        pos, orn = pb.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
+        """The pose of the frame of the body called ``name`` (its bottom centre; a spoon's tip).
+
+        A group of bodies (spheres, pieces) has the centre of their bounding
+        box's bottom face, unturned.
+        """
+        body = self.objects[name].body
+        if body is None:
+            boxes = [pb.getAABB(each, physicsClientId=self.client) for each in self.bodies(name)]
+            low, high = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+            return Pose(((low[0] + high[0]) / 2, (low[1] + high[1]) / 2, float(low[2])))
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
         return Pose(tuple(pos), tuple(orn))
 
     def sphere_positions(self, name: str) -> np.ndarray:
@@ -185,22 +224,30 @@ class KitchenScene:
         obj = self.objects[name]
         return obj.spheres if obj.body is None else (obj.body,)
 
-    def hold_still(self, names: set[str]) -> None:
-        """Make the bodies of ``names`` static and every other object dynamic again.
+    def keep_awake(self, names: set[str]) -> None:
+        """Wake the objects of ``names`` (a step's own) and let every other one sleep once at rest.
 
-        Objects a step does not involve are held still while it runs and
-        collide with nothing (there is no collision-aware path planning):
-        their contacts cost nothing, and neither the arm nor what it carries
-        can knock them over or be thrown off its path by them.
+        Every :data:`DOZE_EVERY` steps, each body of the other objects that
+        moves slower than :data:`AT_REST` is put to sleep. A sleeping body
+        costs the physics nothing until something touches it: then it wakes
+        and collides as usual (a knock moves it), so this hides nothing.
+        Bullet's own deactivation does not serve: spheres settled in a pile
+        jitter at up to 2 cm/s, and one awake body keeps every body it
+        touches awake.
         """
-        for name, obj in self.objects.items():
-            still = name in names
+        self.awake = set(names)
+        for name in self.awake & set(self.objects):
             for body in self.bodies(name):
-                if still:
-                    pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
-                pb.changeDynamics(body, -1, mass=0.0 if still else obj.spec.mass, physicsClientId=self.client)
-                group, mask = (0, 0) if still else _DYNAMIC_FILTER
-                pb.setCollisionFilterGroupMask(body, -1, group, mask, physicsClientId=self.client)
+                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
+        self._doze()
+
+    def _doze(self) -> None:
+        for name in set(self.objects) - self.awake:
+            for body in self.bodies(name):
+                speed = np.linalg.norm(pb.getBaseVelocity(body, physicsClientId=self.client)[0])
+                if speed < AT_REST:
+                    pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP,
+                                      physicsClientId=self.client)
 
     @property
     def sim_time(self) -> float:
@@ -212,6 +259,8 @@ class KitchenScene:
         for _ in range(count):
             pb.stepSimulation(physicsClientId=self.client)
             self.steps_taken += 1
+            if self.steps_taken % DOZE_EVERY == 0:
+                self._doze()
             for observer in self.observers:
                 observer(self)
 

@@ -5,7 +5,7 @@ output node whose label is also an input's label continues that input's body
 (``tomato (whole)`` -> ``tomato (chopped)``); an input node not seen before is
 a new body (so the second plain slice of a sandwich is a second ``bread``);
 an output with a new label (``sandwich``) names the body of the step's
-target. Pourable contents start as spheres in the container a state names
+target. A pour from a spoon after a scoop pours what the scoop took. Pourable contents start as spheres in the container a state names
 (``in [pitcher]``, ``contains {water}``) or in their default container from
 the shape table; other items named ``in``/``on`` a container start there.
 Top-level bodies are laid out on the table by :func:`layout`.
@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from foonql.model import FunctionalUnit, ObjectNode
 from foonql.sim.mapping import StepTask, Unmapped, container_of, map_unit
+from foonql.sim.processes import PROCESS_SKILLS
 from foonql.sim.shapes import ShapeTable
 
 __all__ = ["Placement", "SceneTask", "StagedStep", "Staging", "stage", "layout"]
@@ -28,11 +29,16 @@ _SIDE_REACH = 0.52
 
 @dataclass(frozen=True, slots=True)
 class Placement:
-    """A body to create: its scene ``name``, FOON ``label``, and the body it starts in or on."""
+    """A body to create: its scene ``name``, FOON ``label``, and the body it starts in or on.
+
+    ``by_step`` placements are created by a step (an egg's contents when it
+    is cracked), not when the kitchen is built.
+    """
 
     name: str
     label: str
     holder: str | None = None
+    by_step: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,13 +46,20 @@ class SceneTask:
     """A step in scene names: ``skill`` moves body ``moved`` with respect to body ``target``.
 
     ``contents`` name the bodies (sphere groups or loose items) a pour or
-    sprinkle transfers, a scoop takes from, or a stir or mix stirs.
+    sprinkle transfers, a scoop takes from, or a stir or mix stirs;
+    ``outputs`` pairs each output label of the unit with its state labels
+    (what a cut or heating is checked against).
     """
 
     skill: str
     moved: str
     target: str
     contents: tuple[str, ...] = ()
+    outputs: tuple[tuple[str, tuple[str, ...]], ...] = ()
+
+    def states_of(self, label: str) -> tuple[str, ...]:
+        """The state labels the unit's outputs give ``label`` (none when it is not an output)."""
+        return next((states for output, states in self.outputs if output == label), ())
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,14 +90,15 @@ class _Stager:
         self.body_of: dict[tuple, str] = {}
         self.latest: dict[str, str] = {}
         self.inside: dict[str, str] = {}
+        self.scooped: dict[str, tuple[str, ...]] = {}
 
-    def _new(self, label: str, holder: str | None) -> str:
+    def _new(self, label: str, holder: str | None, by_step: bool = False) -> str:
         taken = {p.name for p in self.result.placements}
         name, count = label, 1
         while name in taken:
             count += 1
             name = f"{label}#{count}"
-        self.result.placements.append(Placement(name, label, holder))
+        self.result.placements.append(Placement(name, label, holder, by_step))
         self.latest[label] = name
         if holder is not None:
             self.inside[name] = holder
@@ -135,7 +149,7 @@ class _Stager:
         task: SceneTask | Unmapped = Unmapped(reason or "no motion model")
         if skill is not None:
             mapped = map_unit(unit, skill, self.shapes)
-            task = self._in_names(mapped, names) if isinstance(mapped, StepTask) else mapped
+            task = self._in_names(mapped, names, unit) if isinstance(mapped, StepTask) else mapped
         self.result.steps.append(StagedStep(unit, skill, task, tuple(dict.fromkeys(names.values()))))
         self._carry_over(unit, names, task)
 
@@ -144,19 +158,30 @@ class _Stager:
             return names[target.key(3)]
         return next((name for key, name in names.items() if key[0] == target), None) or self.body(target)
 
-    def _in_names(self, task: StepTask, names: dict[tuple, str]) -> SceneTask | Unmapped:
+    def _in_names(self, task: StepTask, names: dict[tuple, str], unit: FunctionalUnit) -> SceneTask | Unmapped:
         moved, target = self._name(task.moved, names), self._name(task.target, names)
         if self.shapes.lookup(self.result.label_of(moved)).is_pourable:
             if moved not in self.inside:
                 return Unmapped(f"{moved!r} is pourable and in no container the arm could move")
             moved = self.inside[moved]
-        if moved == target:
+        if moved == target and task.skill not in PROCESS_SKILLS:
             return Unmapped(f"{task.moved.label!r} would be moved with respect to itself")
-        source = target if task.skill in ("scoop", "stir", "mix") else moved
-        contents = self.contents_in(source) if task.skill != "pick-and-place" else ()
-        if task.skill in ("pour", "sprinkle", "scoop") and not contents:
+        source = target if task.skill in ("scoop", "stir", "mix", "heat") else moved
+        contents = self.contents_in(source) if task.skill not in ("pick-and-place", "chop", "spread", "switch on",
+                                                                  "switch off") else ()
+        if task.skill in ("pour", "sprinkle", "spread") and not contents:
+            contents = self.scooped.pop(source, ())  # what a spoon took in a scoop
+        if task.skill in ("pour", "sprinkle", "scoop", "spread") and not contents:
             return Unmapped(f"nothing in the scene's {source!r} to {task.skill}")
-        return SceneTask(task.skill, moved, target, contents)
+        outputs = tuple((node.label, tuple(state.label for state in node.states)) for node in unit.output_nodes)
+        if task.skill == "crack":  # what comes out of the egg: the pourable outputs, made by the step
+            known = {p.label for p in self.result.placements}
+            contents = tuple(self._new(node.label, target, by_step=True) for node in unit.output_nodes
+                             if node.label not in known and self.shapes.find(node.label) is not None
+                             and self.shapes.lookup(node.label).is_pourable)
+            if not contents:
+                return Unmapped(f"no pourable output to crack {task.moved.label!r} into")
+        return SceneTask(task.skill, moved, target, contents, outputs)
 
     def _carry_over(self, unit: FunctionalUnit, names: dict[tuple, str], task: SceneTask | Unmapped) -> None:
         if isinstance(task, SceneTask) and task.skill == "pick-and-place":
@@ -164,6 +189,8 @@ class _Stager:
         elif isinstance(task, SceneTask) and task.skill in ("pour", "sprinkle"):
             for item in task.contents:
                 self.inside[item] = task.target
+        elif isinstance(task, SceneTask) and task.skill == "scoop":
+            self.scooped[task.moved] = task.contents
         output_keys = {node.key(3) for node in unit.output_nodes}
         by_label = {}
         for node in unit.input_nodes:

@@ -1,0 +1,159 @@
+"""The outcome checks prove the effect: hollow executions fail (empty bowl stirred, a sprinkle of one grain,
+a hand off its path, a knife that never touches), and bodies outside a step collide."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from foonql.formats import parse_foon, read_foon
+from foonql.sim import executor, processes, simulate_task_sequence, skills
+from foonql.sim.outcomes import MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
+from foonql.sim.robot import Pose
+from foonql.sim.scene import KitchenScene
+
+STIR_EMPTY_BOWL = """//
+O416\tspoon\t1
+S16\tclean
+O13\tbowl\t0
+S41\tempty
+M60\tstir\t0:00\t0:05
+O13\tbowl\t0
+S41\tempty
+//
+"""
+
+POUR_PAST_A_CUP = """//
+O337\tpitcher\t1
+S23\tcontains\t{water}
+O475\twater\t1
+S65\tin\t[pitcher]
+O152\tdrinking glass\t0
+S41\tempty
+O1\tcup\t0
+S41\tempty
+M54\tpour\t0:13\t0:18
+O152\tdrinking glass\t0
+S23\tcontains\t{water}
+O475\twater\t1
+S65\tin\t[drinking glass]
+//
+"""
+
+
+def test_path_error_is_the_distance_off_the_path_not_the_lag_along_it():
+    planned = np.column_stack([np.linspace(0, 0.5, 51), np.zeros(51), np.zeros(51)])
+    late = planned - [0.05, 0.0, 0.0]  # 5 cm behind, on the path
+    assert path_error(planned, np.clip(late, 0, None)) == pytest.approx(0.0)
+    off = planned + [0.0, PATH_TOLERANCE + 0.01, 0.0]
+    outcome = check_path(planned, off)
+    assert not outcome.done
+    assert outcome.measurements["path_error_m"] == pytest.approx(PATH_TOLERANCE + 0.01)
+    assert f"{PATH_TOLERANCE + 0.01:.3f} m" in outcome.cause
+    assert check_path(planned, planned + [0.0, 0.01, 0.0]).done
+
+
+@pytest.mark.sim
+def test_stirring_an_empty_bowl_fails():
+    (step,) = simulate_task_sequence(list(parse_foon(STIR_EMPTY_BOWL).units)).steps
+    assert step.skill == "stir" and step.status == "failed", step
+    assert step.measurements["pieces"] == 0
+    assert step.measurements["fraction_inside"] >= 0.95  # the tool did stir inside: only the contents are missing
+    assert "empty" in step.reason
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("landed, done", [(MIN_SPRINKLED - 1, False), (MIN_SPRINKLED + 1, True)])
+def test_a_sprinkle_needs_a_minimum_count_in_the_target(landed, done):
+    with KitchenScene() as scene:
+        shaker = scene.add_object("shaker", (0.45, 0.2))
+        bowl = scene.add_object("bowl", (0.45, -0.1))
+        salt = scene.add_contents("salt", shaker.name)
+        for k, sphere in enumerate(salt.spheres[:landed]):
+            spot = scene.pose(bowl.name).compose(Pose((0.02 * (k % 3 - 1), 0.02 * (k // 3), 0.03))).position
+            pb.resetBasePositionAndOrientation(sphere, spot, (0, 0, 0, 1), physicsClientId=scene.client)
+        scene.settle(0.5)
+        outcome = check_poured(scene, (salt.name,), bowl.name, shaker.name, released_only=True)
+    assert outcome.measurements["in_target"] == landed
+    assert outcome.measurements["fraction_in_target"] == 1.0  # all that left landed: the count decides
+    assert outcome.done is done
+    assert (outcome.cause is None) is done
+
+
+@pytest.mark.sim
+def test_a_body_outside_the_step_is_knocked_by_the_carried_pitcher(monkeypatch):
+    moved = []
+    run = executor.StepExecutor._run
+
+    def measuring(self, staged, start):
+        before = self.scene.pose("cup").position
+        result = run(self, staged, start)
+        moved.append(math.dist(before, self.scene.pose("cup").position))
+        return result
+
+    monkeypatch.setattr(executor.StepExecutor, "_run", measuring)
+    positions = {"pitcher": (0.45, 0.22), "drinking glass": (0.45, -0.05), "cup": (0.40, 0.14)}
+    (step,) = simulate_task_sequence(list(parse_foon(POUR_PAST_A_CUP).units), positions=positions).steps
+    assert step.objects == ("pitcher", "water", "drinking glass", "cup")
+    assert moved[0] > 0.02  # frozen, it would not have moved at all
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("clearance, done", [(skills.BLADE_CLEARANCE, True), (0.15, False)])
+def test_a_slice_cuts_the_tomato_into_pieces_and_a_knife_that_never_touches_fails(recipes_dir, monkeypatch,
+                                                                                  clearance, done):
+    monkeypatch.setattr(skills, "BLADE_CLEARANCE", clearance)  # 0.15: the strokes end 15 cm over the board
+    units = list(read_foon(recipes_dir / "ham_and_cheese_sandwich.txt").units)[:2]
+    placed, sliced = simulate_task_sequence(units).steps
+    assert placed.status == "done"
+    assert sliced.skill == "chop" and sliced.status == ("done" if done else "failed"), sliced
+    if done:
+        assert sliced.measurements["pieces"] >= sliced.measurements["pieces_expected"] == 3
+    else:
+        assert sliced.measurements["pieces"] == 1 and sliced.measurements["cuts"] == 0
+        assert "never went through" in sliced.reason
+
+
+@pytest.mark.sim
+def test_the_stove_switched_on_heats_the_milk_to_hot_and_a_stove_left_off_does_not(recipes_dir):
+    placed, poured, switched, heated = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 2, 3, 4)).steps
+    assert switched.skill == "switch on" and switched.status == "done" and switched.measurements["pressed"]
+    assert heated.skill == "heat" and heated.status == "done", heated
+    assert heated.measurements["temperature_c"] >= heated.measurements["target_c"] == 60.0
+    *_, cold = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 2, 4)).steps
+    assert cold.status == "failed" and "is off" in cold.reason
+    assert cold.measurements["temperature_c"] < 60.0
+
+
+@pytest.mark.sim
+def test_a_press_that_stops_over_the_switch_does_not_switch_the_stove_on(recipes_dir, monkeypatch):
+    monkeypatch.setattr(processes, "PRESS_DEPTH", -0.05)  # the hand stops 5 cm over the switch
+    placed, switched = simulate_task_sequence(_hot_chocolate(recipes_dir, 1, 3)).steps
+    assert switched.status == "failed" and not switched.measurements["appliance_on"]
+    assert "never touched" in switched.reason
+
+
+def _hot_chocolate(recipes_dir, *numbers):
+    units = list(read_foon(recipes_dir / "hot_chocolate.txt").units)
+    return [units[number - 1] for number in numbers]
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("shift, done", [(0.0, True), (0.2, False)])
+def test_an_egg_cracked_over_the_bowl_fills_it_and_one_cracked_beside_it_does_not(recipes_dir, monkeypatch,
+                                                                                   shift, done):
+    aimed = executor.key_constraints
+
+    def beside(*args, **kwargs):  # 0.2: the egg is carried 20 cm beside the bowl
+        keys = aimed(*args, **kwargs)
+        return {t: {d: v + (shift if d == "y" else 0.0) for d, v in pose.items()} for t, pose in keys.items()}
+
+    monkeypatch.setattr(executor, "key_constraints", beside)
+    crack = list(read_foon(recipes_dir / "scrambled_eggs.txt").units)[0]
+    (step,) = simulate_task_sequence([crack]).steps
+    assert step.skill == "crack" and step.status == ("done" if done else "failed"), step
+    assert step.measurements["pieces"] > 0
+    assert (step.measurements["fraction_in_target"] >= 0.8) is done
