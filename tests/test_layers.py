@@ -62,8 +62,8 @@ def test_a_layer_imports_only_the_layers_under_it(path):
 
 # The stages of the query language, in order: each imports only those before it (and the
 # statements' declarations sit between the shared pieces and compile/execute).
-QUERY_STAGES = ("tokens", "ast", "notation", "grammar", "parse", "render", "resolve", "results", "views", "context",
-                "statements", "compile", "execute", "session")
+QUERY_STAGES = ("tokens", "ast", "notation", "grammar", "parse", "render", "resolve", "like", "results", "views",
+                "context", "statements", "compile", "execute", "session")
 
 
 @pytest.mark.parametrize("path", sorted((PACKAGE / "query").rglob("*.py")),
