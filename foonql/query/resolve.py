@@ -12,7 +12,9 @@ object nodes of the knowledge base by one rule, :meth:`Vocabulary.resolve`:
    or a state with its related object (``in bowl``). The last word of the label
    may be written in the plural: ``-ies`` for ``-y`` (``strawberries``), ``-es``
    or ``-s`` added (``tomatoes``, ``eggs``), taken only when the singular is
-   the node's label.
+   the node's label. Only runs as long as a known label are tried, and a
+   phrase longer than every node's label and states together names nothing:
+   a phrase of n words costs O(n) label look-ups, not O(n²).
 2. **Preference**, applied in order while more than one candidate is left,
    each filter kept only when some candidate passes it: the node has no state
    beyond those written (an exact match); it is a goal node of its file
@@ -130,6 +132,11 @@ class Vocabulary:
         for node in self.nodes.values():
             self.by_label[node.label].append(node)
         self._keys: dict[int, dict[tuple, ObjectNode]] = {3: self.nodes}
+        self._label_words = max((len(label.split(" ")) for label in self.by_label), default=0)
+        self._phrase_words = max((len(node.label.split(" ")) + sum(
+            len(state.label.split(" ")) + (len(state.related.split(" ")) if state.related else 0)
+            for state in node.states) for node in self.nodes.values()), default=0)
+        """The most words a label, and a phrase naming a node, can have: longer runs name nothing."""
 
     def matching(self, pattern: ObjectNode) -> list[ObjectNode]:
         """The nodes that ``pattern`` describes (:func:`matches`), in the order of the network."""
@@ -164,8 +171,10 @@ class Vocabulary:
         """
         words = _WORD.findall(normalize_label(phrase))
         found: dict[tuple, _Candidate] = {}
+        if len(words) > self._phrase_words:  # longer than any node's label and states together
+            words = []
         for start in range(len(words)):
-            for end in range(start + 1, len(words) + 1):
+            for end in range(start + 1, min(len(words), start + self._label_words) + 1):
                 run = words[start:end]
                 for label in self._labels_of(run):
                     for node in self.by_label[label]:
