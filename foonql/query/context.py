@@ -117,7 +117,7 @@ class QueryContext:
 
     def input_path(self, written: str, node: ast.Node) -> Path:
         """A path the statement at ``node`` reads, relative to :attr:`base_dir`, inside :attr:`roots`."""
-        path = Path(written)
+        path = self._written_path(written, node)
         return self._confined(path if path.is_absolute() else self.base_dir / path, written, node)
 
     def output_path(self, written: str | None, node: ast.Node) -> Path | None:
@@ -125,7 +125,7 @@ class QueryContext:
         inside :attr:`roots`, and never the script or a file the session has read."""
         if written is None:
             return None
-        path = Path(written)
+        path = self._written_path(written, node)
         path = self._confined(path if path.is_absolute() else self.output_dir / path, written, node)
         resolved = path.resolve()
         for read in self.inputs:
@@ -133,6 +133,11 @@ class QueryContext:
                 what = "the script" if resolved.suffix.lower() == ".fql" else "a file this session has read"
                 raise self.error(f"`{written}` is {what}; it is not overwritten (write to another file)", node)
         return path
+
+    def _written_path(self, written: str, node: ast.Node) -> Path:
+        if "\x00" in written or not written.strip():
+            raise self.error("a path is not empty and holds no NUL character", node)
+        return Path(written)
 
     def _confined(self, path: Path, written: str, node: ast.Node) -> Path:
         if self.roots is None:

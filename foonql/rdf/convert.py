@@ -15,6 +15,7 @@ from collections import defaultdict
 from collections.abc import Iterable, Iterator, Mapping
 from functools import lru_cache
 
+import pyoxigraph
 from rdflib import Literal
 from rdflib.namespace import RDFS
 
@@ -42,6 +43,19 @@ BASE = f"BASE <{FOONID}>\n"
 _BASE_IRI = str(FOONID)
 _BASE_LENGTH = len(_BASE_IRI)
 _URL = re.compile(r"https?://[^\s<>\"{}|\\^`]+")
+
+
+def _is_iri(video: str) -> bool:
+    """Whether a video line is a web address the stores take as an IRI (``http://[x`` is not: a comment)."""
+    if not _URL.fullmatch(video):
+        return False
+    try:
+        pyoxigraph.NamedNode(video)
+    except ValueError:
+        return False
+    return True
+
+
 _SHORT = ((str(FOON._NS), "foon:"), (str(PROV), "prov:"), (str(RDFS), "rdfs:"))
 
 
@@ -162,7 +176,7 @@ def source_lines(iri: str, name: str, videos: Iterable[str], units_read: int | N
         parts.append(f"foon:contentHash {_lit(digest)}")
     if units_read is not None:
         parts.append(f"foon:unitsRead {int(units_read)}")
-    parts += (f"prov:wasDerivedFrom <{video}>" if _URL.fullmatch(video) else f"rdfs:comment {_lit(video)}"
+    parts += (f"prov:wasDerivedFrom <{video}>" if _is_iri(video) else f"rdfs:comment {_lit(video)}"
               for video in videos)
     return [" ; ".join(parts) + " ."]
 

@@ -1,0 +1,33 @@
+"""Fuzzed FoonQL scripts: parsed, and run on the embedded recipes, without a crash, every error at its
+place in the script. ``benchmarks/bench_fuzz.py`` runs 10,000 inputs per reader."""
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+import foonql
+from tests import fuzzing
+
+FUZZ = settings(max_examples=200, deadline=None, database=None,
+                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                                       HealthCheck.function_scoped_fixture])
+
+
+@pytest.fixture(scope="module")
+def session(tmp_path_factory):
+    """One read-only session confined to a scratch folder (EXPORT and PLOT write there)."""
+    folder = tmp_path_factory.mktemp("fuzz")
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(folder)
+        yield foonql.Session(base_dir=folder, allow_paths=False)
+
+
+@FUZZ
+@given(fuzzing.edited("script"))
+def test_fuzzed_scripts_parse_or_fail_at_their_place(text):
+    fuzzing.foonql_parse(text)
+
+
+@FUZZ
+@given(fuzzing.edited("script"))
+def test_fuzzed_scripts_run_or_fail_at_their_place(session, text):
+    fuzzing.foonql_run(text, session)
