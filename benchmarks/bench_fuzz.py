@@ -1,0 +1,108 @@
+"""Fuzz every reader with 10,000 inputs and print what came of them: crashes, refusals, time per input.
+
+The inputs and the checks are those of the fuzz tests (``tests/fuzzing.py``):
+real files of the project with random edits, or random text. Each input must
+be accepted or refused with a foonql error that says where; for FOON files
+``check`` must pass exactly when ``load`` succeeds (but for check's two strict
+cases). A crash is any other exception (or a failed check), counted here
+rather than stopping the run. Times are wall-clock seconds per input; the
+figure to reach is 0 crashes and 0 inputs over 2 s.
+
+    .venv/bin/python benchmarks/bench_fuzz.py                 # 10,000 per reader
+    .venv/bin/python benchmarks/bench_fuzz.py --inputs 500 --readers foonql-parse
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from hypothesis import HealthCheck, Phase, given, settings
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import foonql  # noqa: E402
+from tests import fuzzing  # noqa: E402
+
+BOUND = 2.0
+"""Seconds an input may take."""
+
+
+def _readers(folder: Path) -> dict[str, tuple[str, object]]:
+    """name -> (seed kind, the check of one input returning its outcomes)."""
+    session = foonql.Session(base_dir=folder, allow_paths=False)
+
+    def kitchen(text):
+        suffix = ".json" if text.lstrip().startswith(("[", "{")) else ".txt"
+        return [fuzzing.kitchen_file(text, folder, suffix)]
+
+    return {
+        "foon-text": ("foon", lambda text: fuzzing.foon_file(text, folder, ".txt")),
+        "foon-json": ("json", lambda text: fuzzing.foon_file(text, folder, ".json")),
+        "kitchen": ("kitchen", kitchen),
+        "costs": ("costs", lambda text: [fuzzing.cost_file(text, folder)]),
+        "foonql-parse": ("script", lambda text: [fuzzing.foonql_parse(text)]),
+        "foonql-run": ("script", lambda text: [fuzzing.foonql_run(text, session)]),
+    }
+
+
+def fuzz(kind: str, check, inputs: int) -> dict:
+    """Run ``check`` on ``inputs`` fuzzed inputs of ``kind``; count outcomes, crashes and times."""
+    times: list[float] = []
+    counts = {"accepted": 0, "refused": 0}
+    crashes: list[str] = []
+
+    @settings(max_examples=inputs, deadline=None, database=None, phases=[Phase.generate],
+              suppress_health_check=list(HealthCheck))
+    @given(fuzzing.edited(kind))
+    def one(text):
+        start = time.perf_counter()
+        try:
+            outcomes = check(text)
+        except Exception as error:  # a crash: counted, with its first line, and the run goes on
+            crashes.append(f"{type(error).__name__}: {str(error).splitlines()[0] if str(error) else ''}"[:200])
+        else:
+            for status, _seconds, _message in outcomes:
+                counts[status] += 1
+        times.append(time.perf_counter() - start)
+
+    one()
+    return {"inputs": len(times), **counts, "crashes": crashes, "times": times}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--inputs", type=int, default=10_000, help="inputs per reader (default 10,000)")
+    parser.add_argument("--readers", nargs="*", default=None, help="some of the readers only")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="foonql-fuzz-") as scratch:
+        folder = Path(scratch)
+        os.chdir(folder)  # the session's paths stay in the scratch folder
+        readers = _readers(folder)
+        names = args.readers or list(readers)
+        print(f"{'reader':<14}{'inputs':>8}{'accepted':>10}{'refused':>9}{'crashes':>9}{'> 2 s':>7}"
+              f"{'median ms':>11}{'p90 ms':>8}{'p99 ms':>8}{'max ms':>8}{'total s':>9}")
+        for name in names:
+            kind, check = readers[name]
+            start = time.perf_counter()
+            result = fuzz(kind, check, args.inputs)
+            total = time.perf_counter() - start
+            times = sorted(result["times"])
+            quantile = statistics.quantiles(times, n=100) if len(times) > 1 else times * 99
+            print(f"{name:<14}{result['inputs']:>8}{result['accepted']:>10}{result['refused']:>9}"
+                  f"{len(result['crashes']):>9}{sum(t > BOUND for t in times):>7}"
+                  f"{statistics.median(times) * 1e3:>11.1f}{quantile[89] * 1e3:>8.1f}{quantile[98] * 1e3:>8.1f}"
+                  f"{times[-1] * 1e3:>8.0f}{total:>9.0f}", flush=True)
+            for crash in dict.fromkeys(result["crashes"]):
+                print(f"  crash: {crash}", flush=True)
+    print("accepted/refused count outcomes (a FOON file gives two: check and load); "
+          "times are per input, wall clock")
+
+
+if __name__ == "__main__":
+    main()
