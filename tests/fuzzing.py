@@ -25,9 +25,10 @@ from hypothesis import strategies as st
 
 import foonql
 from foonql.errors import FoonqlError
-from foonql.formats import (check_foon, generate_fga_json, generate_foon_json, generate_ttg_json, read_cost_table,
-                            read_foon, read_kitchen)
+from foonql.formats import (check_foon, generate_fga_json, generate_foon, generate_foon_json, generate_ttg_json,
+                            parse_foon, read_cost_table, read_foon, read_kitchen, read_subgraph)
 from foonql.query import ast, parse_query
+from tests.formats.foon_compare import unit_fields
 
 ROOT = Path(__file__).resolve().parents[1]
 RECIPES = sorted((ROOT / "recipes").glob("*.txt"))
@@ -154,6 +155,20 @@ def foon_file(text: str, folder: Path, suffix: str) -> list[tuple[str, float, st
 STRICT_ONLY = re.compile(r"^expected a motion line \(M\)|found a second motion line")
 """The two defects ``check`` refuses and ``load`` reads with a warning (a unit without a motion
 line is skipped; a left-out ``//`` is split at the first object read again): docs/formats.md."""
+
+
+def json_round_trip(text: str, folder: Path) -> tuple[str, float, str | None]:
+    """A FOON JSON document that is read goes to the text format and back with every field kept."""
+    path = folder / "fuzz.json"
+    path.write_bytes(as_bytes(text))
+    read = []
+    result = outcome(lambda: read.append(read_subgraph(path)))
+    if read:
+        subgraph = read[0]
+        again = parse_foon("".join(f"{line}\n" for line in generate_foon(subgraph)), subgraph.name)
+        assert [unit_fields(unit) for unit in again.units] == [unit_fields(unit) for unit in subgraph.units]
+        assert again.videos == subgraph.videos
+    return result
 
 
 def foonql_parse(text: str) -> tuple[str, float, str | None]:

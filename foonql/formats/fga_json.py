@@ -82,12 +82,12 @@ class _Reader(JsonChecks):
         value = obj.get(key)
         if isinstance(value, str) and value.strip().isdigit():
             return int(value)
-        return self.typed(obj, key, path, int, "an integer")
+        return self.ident(obj, key, path)
 
     def object_ref(self, value: Any, path: str) -> ObjectRef:
         obj = self.mapping(value, path, _OBJECT_KEYS, ("object_id", "object_label", "object_states"))
         states = self.items(obj, "object_states", path, self.state)
-        ingredients = self.strings(obj, "ingredients", path)
+        ingredients = self.ingredients(obj, "ingredients", path)
         if ingredients and not any(state.ingredients for state in states):
             states = _with_ingredients(states, frozenset(ingredients))
         moving = obj.get("object_in_motion")
@@ -100,7 +100,7 @@ class _Reader(JsonChecks):
 
     def state(self, value: Any, path: str) -> State:
         state = self.mapping(value, path, _STATE_KEYS, ("state_id", "state_label"))
-        return State(self.label(state, "state_label", path), frozenset(self.strings(state, "ingredients", path)),
+        return State(self.label(state, "state_label", path), frozenset(self.ingredients(state, "ingredients", path)),
                      self.typed(state, "relative_object", path, str, "a string"),
                      self.number(state, "state_id", path))
 

@@ -91,6 +91,22 @@ class JsonChecks:
                 raise self.fail(f"{path}.{key}[{index}]", "a string", value)
         return list(values)
 
+    def ingredients(self, obj: dict, key: str, path: str) -> list[str]:
+        """Ingredient names: strings without ``,``, which the FOON text format separates them with."""
+        values = self.strings(obj, key, path)
+        for index, value in enumerate(values):
+            if "," in value:
+                raise self.fail(f"{path}.{key}[{index}]", "an ingredient name without ',' (the text format "
+                                "separates ingredients with it; list each one apart)", value)
+        return values
+
+    def ident(self, obj: dict, key: str, path: str) -> int | None:
+        """An id: an integer of at least 0 (the text format writes ``O<id>``), or absent."""
+        value = self.typed(obj, key, path, int, "an integer")
+        if value is not None and value < 0:
+            raise self.fail(f"{path}.{key}", "an id of at least 0", value)
+        return value
+
     def items(self, obj: dict, key: str, path: str, read: Callable[[Any, str], Any]) -> list:
         values = self.typed(obj, key, path, list, "a list", ())
         return [read(value, f"{path}.{key}[{index}]") for index, value in enumerate(values)]
@@ -161,14 +177,14 @@ class _Reader(JsonChecks):
         goal = self.typed(obj, "goal", path, bool, "true or false", False)
         goal_field = self.typed(obj, "goal_field", path, str, "a string")
         states = tuple(self.items(obj, "states", path, self.state))
-        node = ObjectNode(self.label(obj, "label", path), states, self.typed(obj, "id", path, int, "an integer"))
+        node = ObjectNode(self.label(obj, "label", path), states, self.ident(obj, "id", path))
         return ObjectRef(node, moving, goal, goal_field)
 
     def state(self, value: Any, path: str) -> State:
         state = self.mapping(value, path, _STATE_KEYS, ("label",))
-        return State(self.label(state, "label", path), frozenset(self.strings(state, "ingredients", path)),
+        return State(self.label(state, "label", path), frozenset(self.ingredients(state, "ingredients", path)),
                      self.typed(state, "related", path, str, "a string"),
-                     self.typed(state, "id", path, int, "an integer"))
+                     self.ident(state, "id", path))
 
     def motion(self, value: Any, path: str) -> MotionNode:
         motion = self.mapping(value, path, _MOTION_KEYS, ("type",))
@@ -176,6 +192,9 @@ class _Reader(JsonChecks):
         if executor is not None and executor.casefold() not in EXECUTORS:
             raise self.fail(f"{path}.executor", '"Robot" or "Human"', executor)
         rate = self.typed(motion, "success_rate", path, (int, float), "a number")
+        if self.label(motion, "type", path).rstrip().endswith("*"):
+            raise self.fail(f"{path}.type", 'a motion type without a trailing "*" (a composite motion is '
+                            '"composite": true)', motion["type"])
         return MotionNode(
             self.label(motion, "type", path),
             self.typed(motion, "start", path, str, "a string"),
@@ -183,7 +202,7 @@ class _Reader(JsonChecks):
             self.typed(motion, "composite", path, bool, "true or false", False),
             executor,
             None if rate is None else float(rate),
-            self.typed(motion, "id", path, int, "an integer"),
+            self.ident(motion, "id", path),
             self.intervals(motion, path),
         )
 

@@ -72,7 +72,7 @@ class _Reader(JsonChecks):
     def object_ref(self, value: Any, path: str) -> ObjectRef:
         obj = self.mapping(value, path, _OBJECT_KEYS, ("label",))
         states = [State(label) for label in self.strings(obj, "states", path) if label.strip()]
-        ingredients = self.strings(obj, "ingredients", path)
+        ingredients = self.ingredients(obj, "ingredients", path)
         if any(item.strip() for item in ingredients):
             states.append(State(_INGREDIENT_STATE, frozenset(ingredients)))
         container = self.typed(obj, "container", path, str, "a string or null")

@@ -124,3 +124,25 @@ def test_validate_reports_one_error_per_bad_unit_and_the_warnings():
     assert len(warnings) == 2 and all("no outputs" in warning for warning in warnings)
     assert [str(error) for error in validate_foon_json("[", "t.json")[0]] == [
         "t.json:1:2: invalid JSON: Expecting value\n  [\n   ^"]
+
+
+def _one_unit(ingredient="salt", motion="pour", object_id=1):
+    return {"format": "foon", "version": 1, "units": [{
+        "inputs": [{"id": object_id, "label": "bowl", "states": [{"label": "contains", "ingredients": [ingredient]}]}],
+        "motion": {"type": motion}, "outputs": [{"label": "bowl", "states": [{"label": "mixed"}]}]}]}
+
+
+@pytest.mark.parametrize("doc, message", [
+    (_one_unit(ingredient="salt,pepper"), "x.json: $.units[0].inputs[0].states[0].ingredients[0]: expected an "
+     "ingredient name without ',' (the text format separates ingredients with it; list each one apart), found "
+     '"salt,pepper"'),
+    (_one_unit(motion="pour*"), 'x.json: $.units[0].motion.type: expected a motion type without a trailing "*" '
+     '(a composite motion is "composite": true), found "pour*"'),
+    (_one_unit(object_id=-1), "x.json: $.units[0].inputs[0].id: expected an id of at least 0, found -1"),
+])
+def test_json_the_text_format_cannot_hold_is_refused_by_check_and_load(doc, message):
+    with pytest.raises(FoonFormatError) as caught:
+        parse_foon_json(doc, "x.json")
+    assert str(caught.value) == message
+    errors, _ = validate_foon_json(doc, "x.json")
+    assert [str(error) for error in errors] == [message]

@@ -38,3 +38,10 @@ def test_fuzzed_kitchen_files_are_read_or_refused_where_they_break(text):
 def test_fuzzed_cost_files_are_read_or_refused_where_they_break(text):
     with tempfile.TemporaryDirectory() as folder:
         fuzzing.cost_file(text, Path(folder))
+
+
+@FUZZ
+@given(fuzzing.edited("json"))
+def test_every_accepted_json_goes_to_the_text_format_and_back_unchanged(text):
+    with tempfile.TemporaryDirectory() as folder:
+        fuzzing.json_round_trip(text, Path(folder))
