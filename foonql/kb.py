@@ -138,7 +138,8 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
         network, rdf_sources = read_rdf(path)
         batch.add_all(network)
         sources.update(rdf_sources)
-    return merge_units(kb, batch, sources)
+    with kb.writing():  # a shared folder store is held from the merge's check to its insert
+        return merge_units(kb, batch, sources)
 
 
 def default_kb() -> KnowledgeBase:

@@ -40,6 +40,7 @@ NOT_FOON = ("not a FOON text: this line is neither a comment nor a FOON line (O,
             "line comes before it (its text is not quoted)")
 
 _GOAL_MARK = "!"
+_ID_DIGITS = 18
 _FOON_LINE = re.compile(r"[OSM](?:-?\d|\S*\t|$)")  # the shape of a FOON line, before its fields are read
 
 
@@ -201,6 +202,9 @@ class _Parser:
             if " " in digits:
                 raise self._fail(fields, 0, f"expected tabs between the fields, found spaces in {fields[0]!r}")
             raise self._fail(fields, 0, f"expected {what} id number after {fields[0][0]!r}, found {digits!r}")
+        if len(digits) > _ID_DIGITS:
+            raise self._fail(fields, 0, f"expected {what} id number of at most {_ID_DIGITS} digits, "
+                             f"found {len(digits)} digits")
         return int(digits)
 
     def _label(self, fields: list[str], what: str) -> str:

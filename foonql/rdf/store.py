@@ -17,13 +17,15 @@ import io
 import os
 import re
 import time
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
 
 import pyoxigraph as ox
 import rdflib
+from oxrdflib import OxigraphStore
 from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 from rdflib.query import Result
 
@@ -94,12 +96,20 @@ class KnowledgeBase:
 
     Use :func:`open_kb` to make one. ``location`` says where it lives;
     ``read_only`` is True for one that refuses every update (a packaged dataset).
+
+    A folder's store opened ``shared`` reads through a read-only handle, which
+    takes no lock, and holds the store's lock only while it writes
+    (:meth:`writing`): other processes read it meanwhile, and write it
+    between this one's writes.
     """
 
     def __init__(self, graph: rdflib.Graph | None, location: str, kind: str, *, read_only: bool = False,
-                 endpoint: SparqlEndpoint | None = None):
+                 endpoint: SparqlEndpoint | None = None, shared: Path | None = None, wait: float = 0.0):
         self.graph = graph
         self.endpoint = endpoint
+        self._shared = shared
+        self._wait = wait
+        self._writing = 0
         self.location = location
         self.kind = kind
         self.read_only = read_only
@@ -167,21 +177,47 @@ class KnowledgeBase:
         if self.kind == "remote":
             self.endpoint.update(text)
         else:
-            try:
-                self.graph.update(text, initNs=PREFIXES)
-            except Exception as error:
-                raise StoreError(f"update failed on {self.location}: {error}") from error
+            with self.writing():
+                try:
+                    self.graph.update(text, initNs=PREFIXES)
+                except Exception as error:
+                    raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
     def load_ntriples(self, data: bytes) -> None:
         """Add N-Triples ``data`` to the default graph in one transaction (Oxigraph's native parser)."""
         if self.kind == "remote":
             raise StoreError(f"cannot bulk-load into the remote endpoint {self.location}")
-        try:
-            self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
-        except (SyntaxError, ValueError, OSError) as error:
-            raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
+        with self.writing():
+            try:
+                self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
+            except (SyntaxError, ValueError, OSError) as error:
+                raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
         self.changed()
+
+    @contextmanager
+    def writing(self) -> Iterator[None]:
+        """Hold a shared folder's store for writing for the block: reads and writes in it go to the
+        writable handle (a merge's check and its insert see one state); after it, a fresh read-only
+        handle, which sees what was written. Other stores: nothing to do. Waits as :func:`open_kb`'s
+        ``wait`` says for a store another process writes."""
+        if self._shared is None or self._writing:
+            self._writing += 1
+            try:
+                yield
+            finally:
+                self._writing -= 1
+            return
+        reader = self.graph
+        self.graph = _open_writer(self._shared, self._wait)
+        self._writing += 1
+        try:
+            yield
+        finally:
+            self._writing -= 1
+            self.graph.close()
+            reader.close()
+            self.graph = _open_reader(self._shared)
 
     def changed(self) -> None:
         """Note that the store changed: cached views are rebuilt on next use."""
@@ -272,8 +308,9 @@ def _lock_holder(folder: Path) -> int | None:
     return None
 
 
-def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
-    """The Oxigraph store in ``path``, waiting up to ``wait`` seconds while another process holds it."""
+def _open_folder(path: Path, create: bool, wait: float, shared: bool) -> KnowledgeBase:
+    """The Oxigraph store in ``path``: held from now on, waiting up to ``wait`` seconds while another
+    process holds it, or (``shared``) read without a lock and held only while writing."""
     if path.exists() and not path.is_dir():
         raise StoreError(f"{path} is a file, not a knowledge base folder")
     if path.is_dir() and any(path.iterdir()) and not (path / "CURRENT").is_file():
@@ -281,12 +318,30 @@ def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
     if not (path / "CURRENT").is_file() and not create:
         raise StoreError(f"there is no knowledge base at {path} (--create makes a new one)")
     path.mkdir(parents=True, exist_ok=True)
+    if not shared:
+        return KnowledgeBase(_open_writer(path, wait), str(path), "oxigraph")
+    if not (path / "CURRENT").is_file():
+        _open_writer(path, wait).close()  # make the new store
+    return KnowledgeBase(_open_reader(path), str(path), "oxigraph", shared=path, wait=wait)
+
+
+def _open_reader(path: Path) -> rdflib.Graph:
+    """A read-only handle on the store in ``path``: no lock, the store as it is when opened."""
+    try:
+        store = ox.Store.read_only(str(path))
+    except OSError as error:
+        raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
+    return rdflib.Graph(store=OxigraphStore(store=store), identifier=DATASET_DEFAULT_GRAPH_ID)
+
+
+def _open_writer(path: Path, wait: float) -> rdflib.Graph:
+    """The store in ``path`` opened for writing (its lock taken), waiting up to ``wait`` seconds for it."""
     deadline = time.monotonic() + wait
     while True:
         graph = oxigraph_graph()
         try:
             graph.open(str(path))
-            return KnowledgeBase(graph, str(path), "oxigraph")
+            return graph
         except OSError as error:
             if "lock" not in str(error).lower():
                 raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
@@ -299,7 +354,7 @@ def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
 
 
 def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float = 0.0,
-            timeout: float | None = None) -> KnowledgeBase:
+            timeout: float | None = None, shared: bool = True) -> KnowledgeBase:
     """Open a knowledge base.
 
     Parameters
@@ -314,6 +369,9 @@ def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float 
         A folder holding anything else than an Oxigraph store is always refused.
     wait : float
         Seconds to wait for a folder's store that another process holds.
+    shared : bool
+        Read a folder's store without holding it, taking its lock only while
+        writing (:meth:`KnowledgeBase.writing`); False holds it from now on.
     timeout : float, optional
         Seconds to wait for a remote endpoint (default: ``$FOONQL_TIMEOUT`` or 30).
     """
@@ -327,4 +385,4 @@ def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float 
     if scheme:
         raise StoreError(f"{text}: a knowledge base is a folder or an http(s):// SPARQL endpoint, "
                          f"not a {scheme[1]}:// address")
-    return _open_folder(Path(text), create, wait)
+    return _open_folder(Path(text), create, wait, shared)

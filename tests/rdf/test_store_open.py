@@ -60,7 +60,12 @@ def test_a_store_in_use_names_the_process_using_it(tmp_path):
     holder = _holder(tmp_path / "kb", 30)
     try:
         with pytest.raises(StoreError, match=rf"in use by process {holder.pid}; wait for it to finish"):
-            open_kb(tmp_path / "kb")
+            open_kb(tmp_path / "kb", shared=False)
+        kb = open_kb(tmp_path / "kb")  # shared: reads while the other process holds the store
+        assert kb.unit_count() == 0
+        with pytest.raises(StoreError, match=rf"in use by process {holder.pid}; wait for it to finish"):
+            kb.update("INSERT DATA { <urn:a> <urn:b> <urn:c> }")
+        kb.close()
     finally:
         holder.kill()
         holder.wait()
@@ -71,7 +76,7 @@ def test_wait_opens_the_store_once_the_other_process_is_done(tmp_path):
     holder = _holder(tmp_path / "kb", 1.0)
     try:
         start = time.monotonic()
-        open_kb(tmp_path / "kb", wait=20).close()
+        open_kb(tmp_path / "kb", wait=20, shared=False).close()
         assert time.monotonic() - start < 20
     finally:
         holder.wait()
@@ -132,3 +137,29 @@ def test_a_closed_port_is_reported_after_the_retries(tmp_path):
         port = probe.getsockname()[1]
     with pytest.raises(StoreError, match=rf"cannot reach the SPARQL endpoint http://127.0.0.1:{port}"):
         open_kb(f"http://127.0.0.1:{port}", timeout=2).unit_count()
+
+
+READ = "import sys; from foonql.rdf import open_kb; print(open_kb(sys.argv[1], create=False).triple_count())"
+
+
+def test_readers_read_while_a_writer_holds_the_store_and_see_its_writes_after(tmp_path):
+    kb = open_kb(tmp_path / "kb")
+    kb.update("INSERT DATA { <urn:a> <urn:b> <urn:c> }")
+    with kb.writing():
+        kb.update("INSERT DATA { <urn:a> <urn:b> <urn:d> }")
+        seen = subprocess.run([sys.executable, "-c", READ, str(tmp_path / "kb")], capture_output=True, text=True)
+        assert seen.returncode == 0, seen.stderr
+        assert int(seen.stdout) in (1, 2)  # the store as the writer last flushed it
+    seen = subprocess.run([sys.executable, "-c", READ, str(tmp_path / "kb")], capture_output=True, text=True)
+    assert int(seen.stdout) == 2
+    assert kb.triple_count() == 2
+    kb.close()
+
+
+def test_two_shared_handles_write_in_turn(tmp_path):
+    first, second = open_kb(tmp_path / "kb"), open_kb(tmp_path / "kb")
+    first.update("INSERT DATA { <urn:a> <urn:b> <urn:c> }")
+    second.update("INSERT DATA { <urn:a> <urn:b> <urn:d> }")
+    assert second.triple_count() == 2
+    first.close()
+    second.close()
