@@ -75,11 +75,38 @@ def fuzz(kind: str, check, inputs: int) -> dict:
     return {"inputs": len(times), **counts, "crashes": crashes, "times": times}
 
 
+_BROKEN_UNIT = "O1\tegg\t1\nS1\twhole\nM1\tcrack\t0:01\t0:02\nO1\tegg\tyes\nS2\tcracked\n//\n"
+
+
+def check_scaling(repeat: int = 3) -> None:
+    """``check`` of 2k, 4k and 8k broken units: seconds (median of ``repeat``) and the ratio per doubling."""
+    from foonql.formats import validate_foon
+
+    previous = None
+    print("check of N broken units (one error each): median of", repeat, "runs, spread, ratio to N/2")
+    for count in (2000, 4000, 8000):
+        text = _BROKEN_UNIT * count
+        times = []
+        for _ in range(repeat):
+            start = time.perf_counter()
+            errors, _ = validate_foon(text, "broken.txt")
+            times.append(time.perf_counter() - start)
+        assert len(errors) == count
+        median = statistics.median(times)
+        ratio = "" if previous is None else f"  x{median / previous:.2f}"
+        print(f"  {count:>5} units: {median:.3f} s (spread {min(times):.3f}-{max(times):.3f}){ratio}")
+        previous = median
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--inputs", type=int, default=10_000, help="inputs per reader (default 10,000)")
     parser.add_argument("--readers", nargs="*", default=None, help="some of the readers only")
+    parser.add_argument("--check-scaling", action="store_true", help="only the check-scaling figures")
     args = parser.parse_args()
+    if args.check_scaling:
+        check_scaling()
+        return
     with tempfile.TemporaryDirectory(prefix="foonql-fuzz-") as scratch:
         folder = Path(scratch)
         os.chdir(folder)  # the session's paths stay in the scratch folder
@@ -102,6 +129,7 @@ def main() -> None:
                 print(f"  crash: {crash}", flush=True)
     print("accepted/refused count outcomes (a FOON file gives two: check and load); "
           "times are per input, wall clock")
+    check_scaling()
 
 
 if __name__ == "__main__":

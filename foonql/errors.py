@@ -62,12 +62,15 @@ _SNIPPET_WIDTH = 100
 def render_snippet(text: str, span: Span) -> str:
     """Return the line of ``text`` that ``span`` starts on, with a caret under its column.
 
-    Lines are split at ``\\n`` only, as :meth:`Span.at` counts them (a form
-    feed or U+2028 inside a line stays in it); a line longer than 100
-    characters is shown as the 100 around the column, cut ends marked ``...``.
+    The line is found from the span's offset, at ``\\n`` only, as :meth:`Span.at`
+    counts lines (a form feed or U+2028 inside a line stays in it), in time of
+    its own length; a line longer than 100 characters is shown as the 100
+    around the column, cut ends marked ``...``.
     """
-    lines = text.split("\n")
-    line = lines[min(span.line, len(lines)) - 1].rstrip("\r")
+    start = min(span.start, len(text))
+    first = text.rfind("\n", 0, start) + 1
+    last = text.find("\n", start)
+    line = text[first:last if last != -1 else len(text)].rstrip("\r")
     width = max(1, min(span.end, len(text)) - span.start) if span.end > span.start else 1
     col = span.col
     if len(line) > _SNIPPET_WIDTH:

@@ -112,7 +112,7 @@ class _Parser:
             for line in self._lines:
                 self._line_starts.append(self._line_starts[-1] + len(line) + 1)
         offset = self._line_starts[self._lineno - 1] + col0
-        span = Span.at(self.text, offset, offset + max(width, 1), self.source)
+        span = Span(offset, offset + max(width, 1), self._lineno, col0 + 1, self.source)
         if not self._seen_foon:
             return FoonFormatError(NOT_FOON, span)
         return FoonFormatError(message, span, self.text)
