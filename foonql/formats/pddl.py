@@ -30,7 +30,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
-from foonql.errors import FoonFormatError, Span
+from foonql.errors import FoonFormatError, NoTaskTreeError, Span
 from foonql.formats._common import read_text
 from foonql.model import FunctionalUnit, ObjectNode
 
@@ -91,7 +91,7 @@ def pddl_for_goal(index, goal: ObjectNode, kitchen: Iterable[ObjectNode], name: 
 
     Raises
     ------
-    FoonFormatError
+    NoTaskTreeError
         When no unit of the network makes ``goal`` and the kitchen does not hold it.
 
     Examples
@@ -108,7 +108,7 @@ def pddl_for_goal(index, goal: ObjectNode, kitchen: Iterable[ObjectNode], name: 
     goal_id = index.object_id(goal)
     if goal_id is None:
         if goal.key(index.level) not in {node.key(index.level) for node in kitchen}:
-            raise FoonFormatError(f"no unit makes {goal}, and the kitchen does not hold it")
+            raise NoTaskTreeError(f"no unit makes {goal}, and the kitchen does not hold it", (goal,), (goal,))
         goal_id = -1
         objects, units = set(), []
     else:

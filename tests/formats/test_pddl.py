@@ -52,7 +52,7 @@ def test_a_plan_reads_back_as_units_and_a_wrong_step_names_its_place(tmp_path):
 
 
 def test_a_goal_nothing_makes_is_refused():
-    with pytest.raises(FoonFormatError, match="no unit makes bowl"):
+    with pytest.raises(NoTaskTreeError, match="no unit makes bowl"):
         pddl_for_goal(build_index([CHOP]), BOWL, [WHOLE, KNIFE])
 
 
