@@ -30,10 +30,10 @@ async def test_each_step_is_logged_as_it_ends_then_the_totals(app):
         text = " ".join(_log(app))
         assert text.startswith('running SIMULATE MAKE "buttered bread" GIVEN kitchen SEED 3 ;')
         marks = ["[1/4] pick-and-place bread, toaster: done  offset_m=",
-                 "[2/4] toast bread, toaster: not simulated  No motion model for 'toast'",
+                 "[2/4] toast bread, toaster: failed  temperature_c=",
                  "[3/4] pick-and-place bread, plate: done", "[4/4] spread knife, bread: not simulated",
                  "no shape for 'toaster' in the shape table; a generic box stands in",
-                 "2 done, 0 failed, 2 not simulated; "]
+                 "2 done, 1 failed, 1 not simulated; "]
         places = [text.find(mark) for mark in marks]
         assert -1 not in places and places == sorted(places)
         assert seen == sorted(seen) and len(set(seen)) == 4  # each step written before the next one ran
