@@ -13,9 +13,9 @@ grasp, then a straight line), lifting a tool over the container's rim
 putting a container or tool back where and as it was picked up (straight
 lines over a safe height), and returning to the home posture after each step.
 There is no collision-aware planning and the grasp is a fixed constraint:
-the arm passes through the object it picks, the step's target and the
-bodies the step does not involve (held still meanwhile); what it carries
-collides with everything the step involves.
+the arm passes through the object it picks and the step's target; every
+other body collides with the arm and with what it carries, as it would in
+a kitchen (nothing is frozen to hide a knock).
 A step whose motion type has no model, or that the kitchen cannot map, is
 not simulated, never counted as done; so is a step during which pybullet or
 the motion generation raises (:data:`STEP_FAILURES`).
@@ -25,33 +25,39 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pybullet as pb
 
-from foonql.errors import FoonqlError
+from foonql.errors import FoonqlError, SimulationError
 from foonql.motion import MotionLibrary, generate_motion
 from foonql.motion.demonstrations import minimum_jerk
 from foonql.sim.bodies import grasp_offset
+from foonql.sim.cutting import MAX_CUTS, check_cut, cut_offsets, expected_pieces, split
 from foonql.sim.outcomes import (
     STILL_SPEED,
     Outcome,
+    check_covered,
+    check_path,
     check_placed,
     check_poured,
+    carried_spheres,
     check_scooped,
+    check_spread,
     check_stirred,
+    piece_positions,
     to_local,
 )
+from foonql.sim.processes import LID_SKILLS, MODEL_OF, PROCESS_SKILLS, heat_contents, press_switch
 from foonql.sim.report import StepResult
-from foonql.sim.robot import HOME_POSTURE, Pose
+from foonql.sim.robot import HAND_DOWN, HOME_POSTURE, REACH_TOLERANCE, Pose
 from foonql.sim.scene import KitchenScene
-from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints
+from foonql.sim.shapes import ShapeSpec
+from foonql.sim.skills import SIDE_GRASP, TOOL_ELEVATION, key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
 
-__all__ = ["HAND_DOWN", "STEP_FAILURES", "TRANSIT_SPEED", "StepExecutor"]
-
-HAND_DOWN = tuple(pb.getQuaternionFromEuler((math.pi, 0.0, 0.0)))
-"""The hand's orientation, in the object's frame, for a grasp from above."""
+__all__ = ["STEP_FAILURES", "TRANSIT_SPEED", "Grasp", "StepExecutor"]
 
 def _hand_across(wall: int) -> tuple[float, float, float, float]:
     """The hand's orientation, in the object's frame, for a grasp on the wall facing ``wall`` * y.
@@ -74,11 +80,49 @@ _SAFE_HEIGHT = 0.3
 _APPROACH = 0.08
 _LONGEST_TRANSIT = 1.5
 _LOWEST = -0.05
-_TOOL_SKILLS = ("stir", "mix", "scoop")
-_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01}
+_TOOL_SKILLS = ("stir", "mix", "scoop", "chop", "spread")
+_TOOL_LIFT = {"stir": 0.12, "mix": 0.12, "scoop": 0.01, "chop": 0.06, "spread": 0.04}
 _GRASP_TOLERANCE = 0.03
 _HAND_TURN = -math.pi / 2
 _JOINT_SPEED = 1.0
+_LEAD_IN = 0.1
+_REACH_EVERY = 5
+_POUR_TURNS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90, 135, -135, 180))
+_POUR_LIFT = 0.02
+_POUR_GAP = 0.03
+_SPOON_POUR_BACK = 0.06
+_SPOON_CARRY_TILT = math.radians(12)
+_TOOL_SWINGS = tuple(math.radians(a) for a in (0, 45, -45, 90, -90))
+_ROUND = ("round_container", "cylinder", "sphere")
+_PLACING = ("pick-and-place", "crack", *LID_SKILLS)
+
+
+@dataclass(frozen=True, slots=True)
+class Grasp:
+    """A way to hold the moved body and where its motion starts.
+
+    ``start`` is the frame the body is grasped in, ``hand_in_frame`` the
+    hand in that frame, ``frame_in_body`` the motion's frame in the body;
+    ``lift``, when given, is where that frame is carried before the motion
+    starts (a tool over its container, a container to another side of its
+    target), else the motion starts where the body is.
+    """
+
+    start: Pose
+    hand_in_frame: Pose
+    frame_in_body: Pose
+    lift: Pose | None = None
+
+
+def _turned(orientation: tuple, turn: float) -> tuple:
+    """``orientation`` turned by ``turn`` rad about its own z axis (the hand's approach)."""
+    return tuple(pb.multiplyTransforms((0, 0, 0), orientation, (0, 0, 0),
+                                       pb.getQuaternionFromEuler((0.0, 0.0, turn)))[1])
+
+
+def _pose_of(sample: np.ndarray) -> Pose:
+    """The pose of one trajectory sample (x, y, z, phi, theta, psi)."""
+    return Pose(tuple(sample[:3]), tuple(pb.getQuaternionFromEuler(sample[3:6])))
 
 
 
@@ -89,9 +133,11 @@ def _tool_tilt(skill: str) -> Pose:
     stir and mix the handle points along the frame's -x, so the
     demonstrations' tilt about the frame's y (positive theta) raises it
     further, steep in the container; for scoop along +x, so the same tilt
-    levels the bowl as it comes up with its load.
+    levels the bowl as it comes up with its load. A knife stands on its
+    edge, its handle along -x: its strokes (which advance along y) cut
+    planes across the object.
     """
-    elevation, turn = TOOL_ELEVATION[skill], (0.0 if skill == "scoop" else math.pi)
+    elevation, turn = TOOL_ELEVATION[skill], (0.0 if skill in ("scoop", "spread") else math.pi)
     return Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, -elevation, turn))))
 
 
@@ -119,18 +165,28 @@ class StepExecutor:
         self.lam = lam
         self.substeps = max(1, round(_SAMPLE_PERIOD / scene.time_step))
         self.placed: dict[str, int] = {}
-        self.tracking_error = 0.0
+        self.following: SceneTask | None = None
+        self.piece_by_piece = False
+        self.kept: tuple[str, Pose] | None = None
+        """The tool the hand kept after a scoop for the next step, and where it lay on the table."""
+        self.carried: dict[str, tuple[int, ...]] = {}
+        """The spheres each spoon took in its last scoop (what a pour from it pours)."""
+        self.planned: list[tuple[float, float, float]] = []
+        self.reached: list[tuple[float, float, float]] = []
 
-    def run(self, staged: StagedStep) -> StepResult:
+    def run(self, staged: StagedStep, following: StagedStep | None = None) -> StepResult:
         """Execute one staged step and return its result.
 
         A step the kitchen cannot carry through (one of
         :data:`STEP_FAILURES` is raised) is reported as not simulated with
         the error as the reason and the simulated time it used; the hand
         has let go and gone home, the arm collides with the step's bodies
-        again, and the run goes on.
+        again, and the run goes on. When ``following`` (the next step) pours
+        or spreads with the spoon a scoop used, the hand keeps the spoon
+        and its load, lifted, instead of putting it back.
         """
         start = self.scene.sim_time
+        self.following = following.task if following is not None and isinstance(following.task, SceneTask) else None
         try:
             return self._run(staged, start)
         except STEP_FAILURES as exc:
@@ -144,105 +200,327 @@ class StepExecutor:
         if not isinstance(staged.task, SceneTask):
             return StepResult.not_simulated(staged, staged.task.reason)
         task = staged.task
+        if task.skill == "pick-and-place" and self.scene.objects[task.moved].pieces:
+            return self._place_pieces(staged, task, start)
         height = self.scene.pose(task.moved).position[2]
         if height < _LOWEST:
             return StepResult(motion, objects, "failed", {"height_m": round(height, 3)}, 0.0, task.skill,
                               f"{task.moved!r} is not on the table any more")
-        self.tracking_error = 0.0
-        self.scene.hold_still(set(self.scene.objects) - self._involved(task))
-        bodies = (self.scene.objects[task.target].body, self.scene.objects[task.moved].body)
+        self.planned.clear()
+        self.reached.clear()
+        self.scene.keep_awake({task.moved, task.target, *task.contents})
+        if task.skill in PROCESS_SKILLS:  # the hand presses the switch: it must collide with it
+            return self._process(staged, task, start)
+        bodies = (*self.scene.bodies(task.target), *self.scene.bodies(task.moved))
         for body in bodies:
             self.arm.set_collisions(body, False)
         try:
             try:
-                outcome = self._execute(motion, task)
+                outcome = self._execute(MODEL_OF.get(task.skill, motion), task)
             finally:
-                if self.arm.held is not None:
-                    self._let_go()
-                self._move_joints(HOME_POSTURE)
+                if self.kept is None:
+                    if self.arm.held is not None:
+                        self._let_go()
+                    self._move_joints(HOME_POSTURE)
         finally:
             for body in bodies:
-                self.arm.set_collisions(body, True)
-        measurements = {**outcome.measurements, "tracking_error_m": round(self.tracking_error, 4)}
-        status = "done" if outcome.done else "failed"
-        reason = None if outcome.done else f"the outcome check of {task.skill} fell short"
+                if body != self.arm.held:
+                    self.arm.set_collisions(body, True)
+        path = check_path(np.array(self.planned).reshape(-1, 3), np.array(self.reached).reshape(-1, 3))
+        measurements = {**outcome.measurements, **path.measurements}
+        status = "done" if outcome.done and path.done else "failed"
+        reason = outcome.cause or path.cause
         return StepResult(motion, objects, status, measurements, self.scene.sim_time - start, task.skill, reason)
 
-    def _involved(self, task: SceneTask) -> set[str]:
-        """The step's bodies and whatever lies in or on them."""
-        names = {task.moved, task.target, *task.contents}
-        anchors = [(self.scene.pose(name).position, self.scene.objects[name].spec.footprint_radius)
-                   for name in (task.moved, task.target)]
-        for name, obj in self.scene.objects.items():
-            centre = (self.scene.sphere_positions(name).mean(axis=0) if obj.body is None
-                      else np.array(self.scene.pose(name).position))
-            if any(math.dist(centre[:2], anchor[:2]) <= radius for anchor, radius in anchors):
-                names.add(name)
-        return names
+    def _process(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
+        """Switch an appliance or heat a container (:mod:`foonql.sim.processes`); no FOON motion is tracked."""
+        try:
+            outcome = heat_contents(self.scene, task) if task.skill == "heat" else press_switch(self, task)
+        finally:
+            self._move_joints(HOME_POSTURE)
+        return StepResult(staged.unit.motion.motion_type, staged.objects, "done" if outcome.done else "failed",
+                          outcome.measurements, self.scene.sim_time - start, task.skill, outcome.cause)
 
-    def _grasp_frame(self, task: SceneTask, pose: Pose) -> tuple[Pose, Pose]:
-        """The frame the step's trajectory moves, and the hand's grasp in that frame.
+    def _place_pieces(self, staged: StagedStep, task: SceneTask, start: float) -> StepResult:
+        """A pick-and-place of an object cut in pieces: each piece in turn; done when every one is."""
+        self.piece_by_piece = True
+        try:
+            results = [self._run(replace(staged, task=replace(task, moved=piece)), self.scene.sim_time)
+                       for piece in self.scene.objects[task.moved].pieces]
+        finally:
+            self.piece_by_piece = False
+        placed = sum(result.status == "done" for result in results)
+        failed = next((result for result in results if result.status != "done"), None)
+        measurements = {"pieces": len(results), "pieces_placed": placed,
+                        "path_error_m": max(result.measurements.get("path_error_m", 0.0) for result in results)}
+        return StepResult(staged.unit.motion.motion_type, staged.objects, "done" if failed is None else "failed",
+                          measurements, self.scene.sim_time - start, task.skill,
+                          None if failed is None else f"piece {results.index(failed) + 1}: {failed.reason}")
+
+    def _grasps(self, task: SceneTask, pose: Pose) -> list[Grasp]:
+        """The grasps to try on the moved body at ``pose``, best first.
 
         Pour and sprinkle run in a task frame turned about the vertical so
         that its +x (the demonstrations' pouring direction) points from the
         container to the target; a round container is the same body in any
         such frame. The hand holds it on the frame's -y or +y wall, pointing
-        across it, so that the pour's tilt about y turns only the wrist: on
-        the wall from which the hand points most nearly away from the arm's
-        base. Other skills hold the body from above, in its own frame.
+        across it, so that the pour's tilt about y turns only the wrist:
+        first on the wall from which the hand points most nearly away from
+        the arm's base, then on the other. The container is lifted and carried
+        over the counter (clear of what stands there) to just beside its
+        target (their footprints :data:`_POUR_GAP` apart), first on the side
+        it stands on, then round the target by each of :data:`_POUR_TURNS`,
+        so the pour's own motion sweeps little of the counter.
+        Other skills hold the body from above, the hand turned 0 or 180
+        degrees about its approach (a round body also 90 degrees either way):
+        a tool in its own frame, lifted over its container, its heading as it
+        lay, then turned by each of :data:`_TOOL_SWINGS`; anything else at
+        the top of its bounding box (:meth:`_upright`).
         """
         spec = self.scene.objects[task.moved].spec
         if task.skill not in SIDE_GRASP:
-            return pose, Pose(grasp_offset(spec, False), HAND_DOWN)
+            tool = task.skill in _TOOL_SKILLS
+            frame_in_body = _tool_tilt(task.skill).inverse() if tool else Pose((0.0, 0.0, 0.0))
+            turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if spec.kind in _ROUND else (0.0, math.pi)
+            if not tool:
+                frame, height = self._upright(task.moved)
+                return [Grasp(frame, Pose((0.0, 0.0, height), _turned(HAND_DOWN, turn)), pose.inverse().compose(frame))
+                        for turn in turns]
+            hands = [Pose(grasp_offset(spec, False), _turned(HAND_DOWN, turn)) for turn in turns]
+            held = pose.compose(frame_in_body)
+            return [Grasp(pose, hand, frame_in_body, self._lifted(task, held, swing))
+                    for swing in _TOOL_SWINGS for hand in hands]
         target = self.scene.pose(task.target).position
-        heading = math.atan2(target[1] - pose.position[1], target[0] - pose.position[0])
-        frame = Pose(pose.position, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+        if spec.role == "utensil":
+            return self._spoon_pours(task, pose, spec)
+        away = (pose.position[0] - target[0], pose.position[1] - target[1])
+        bearing, distance = math.atan2(away[1], away[0]), math.hypot(*away)
+        beside = min(distance, spec.footprint_radius + self.scene.objects[task.target].spec.footprint_radius
+                     + _POUR_GAP)
         outwards = math.atan2(pose.position[1], pose.position[0])
-        wall = -1 if math.cos(heading + math.pi / 2 - outwards) >= 0.0 else 1
-        x, y, z = grasp_offset(spec, True)
-        return frame, Pose((x, -wall * y, z), _hand_across(wall))
+        grasps = []
+        for turn in _POUR_TURNS:
+            side = bearing + turn
+            spot = (target[0] + beside * math.cos(side), target[1] + beside * math.sin(side),
+                    pose.position[2] + _POUR_LIFT)
+            heading = side + math.pi
+            frame = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
+            here = Pose(pose.position, frame.orientation)
+            first = -1 if math.cos(heading + math.pi / 2 - outwards) >= 0.0 else 1
+            x, y, z = grasp_offset(spec, True)
+            grasps += [Grasp(here, Pose((x, -wall * y, z), _hand_across(wall)), pose.inverse().compose(here),
+                             frame) for wall in (first, -first)]
+        return grasps
+
+    def _spoon_pours(self, task: SceneTask, pose: Pose, spec: ShapeSpec) -> list[Grasp]:
+        """Grasps for pouring from a spoon: held from above at its handle, carried level to beside the target.
+
+        The motion's frame points along the spoon's open tip (its -x), so the
+        pour's tilt tips the bowl out over its tip. The spoon is carried to
+        :data:`_SPOON_POUR_BACK` short of the target's centre, seen from the
+        arm (then from each of :data:`_TOOL_SWINGS` round it), over its rim,
+        its open tip raised by :data:`_SPOON_CARRY_TILT` so its load stays in.
+        """
+        frame_in_body = Pose((0.0, 0.0, 0.0), tuple(pb.getQuaternionFromEuler((0.0, 0.0, math.pi))))
+        frame = pose.compose(frame_in_body)
+        target = self.scene.pose(task.target).position
+        rim = target[2] + self.scene.objects[task.target].spec.extent[2] + _TOOL_LIFT["scoop"] + 0.04
+        outwards = math.atan2(target[1], target[0])
+        grasps = []
+        for swing in _TOOL_SWINGS:
+            heading = outwards + swing
+            spot = (target[0] - _SPOON_POUR_BACK * math.cos(heading), target[1] - _SPOON_POUR_BACK * math.sin(heading),
+                    rim)
+            lift = Pose(spot, tuple(pb.getQuaternionFromEuler((0.0, -_SPOON_CARRY_TILT, heading))))
+            for turn in (0.0, math.pi):
+                hand = pose.compose(Pose(grasp_offset(spec, False), _turned(HAND_DOWN, turn)))
+                grasps.append(Grasp(frame, frame.inverse().compose(hand), frame_in_body, lift))
+        return grasps
+
+    def _upright(self, name: str) -> tuple[Pose, float]:
+        """A level frame at the bottom centre of body ``name``'s bounding box, turned as the body is, and its height.
+
+        A body is grasped from above at its top in this frame, also when it
+        has fallen over (a slice of tomato lying flat).
+        """
+        low, high = pb.getAABB(self.scene.objects[name].body, physicsClientId=self.scene.client)
+        yaw = pb.getEulerFromQuaternion(self.scene.pose(name).orientation)[2]
+        frame = Pose(((low[0] + high[0]) / 2, (low[1] + high[1]) / 2, low[2]),
+                     tuple(pb.getQuaternionFromEuler((0.0, 0.0, yaw))))
+        return frame, high[2] - low[2]
+
+    def _key_poses(self, motion: str, task: SceneTask, grasp: Grasp) -> list[Pose]:
+        """The hand poses a step with ``grasp`` must reach: over the grasp, at it, the tool's lift, the motion.
+
+        The motion is generated as it will be once the body is held (from
+        the pose the grasp predicts) and sampled every :data:`_REACH_EVERY`
+        samples and at its end.
+        """
+        hand = grasp.start.compose(grasp.hand_in_frame)
+        held = grasp.start.compose(grasp.frame_in_body) if task.skill in _TOOL_SKILLS else grasp.start
+        to_hand = held.inverse().compose(hand)
+        poses = [hand.compose(Pose((0.0, 0.0, -_APPROACH))), hand]
+        if grasp.lift is not None:
+            held = grasp.lift
+            poses.append(held.compose(to_hand))
+        path = self._trajectory(motion, task, held)
+        samples = [*range(0, len(path), _REACH_EVERY), len(path) - 1]
+        return poses + [_pose_of(path[k]).compose(to_hand) for k in samples]
+
+    def _choose_grasp(self, motion: str, task: SceneTask, pose: Pose,
+                      hand: Pose | None = None) -> tuple[Grasp, dict] | Outcome:
+        """The first grasp whose key poses the arm reaches (by inverse kinematics), with its worst miss and rank.
+
+        With ``hand`` the body is held already (by the hand there): only
+        each grasp's frame and lift count. When none is reachable the step
+        fails before the arm moves, with the best grasp's miss: a pose that
+        failed the check is never driven.
+        """
+        best = (math.inf, 0, 0)
+        grasps = self._grasps(task, pose)
+        if hand is not None:
+            starts = [pose if task.skill in _TOOL_SKILLS else pose.compose(grasp.frame_in_body) for grasp in grasps]
+            grasps = [Grasp(start, start.inverse().compose(hand), grasp.frame_in_body, grasp.lift)
+                      for start, grasp in zip(starts, grasps) if grasp.lift is not None]
+        for tried, grasp in enumerate(grasps, 1):
+            poses = self._key_poses(motion, task, grasp)[2 if hand is not None else 0:]
+            miss, where = self.arm.reach(poses)
+            if miss <= REACH_TOLERANCE:
+                return grasp, {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
+            best = min(best, (miss, where, len(poses)))
+        miss, where, count = best
+        stage = ("over the grasp", "the grasp", "the lift")[where] if where < 2 + (grasps[0].lift is not None) \
+            else f"the motion ({where} of {count} key poses)"
+        return Outcome(False, {"reach_miss_m": round(miss, 4), "grasps_tried": len(grasps)},
+                       f"out of reach: no grasp of {len(grasps)} reaches every key pose, the best misses "
+                       f"{stage} by {miss:.3f} m (tolerance {REACH_TOLERANCE} m)")
+
+    def _lifted(self, task: SceneTask, held: Pose, swing: float = 0.0) -> Pose:
+        """Where a tool's frame ``held`` is lifted to before its motion: level, over the target's rim.
+
+        Its heading is the tool's as it lay, turned by ``swing`` (rad) about the vertical.
+        """
+        target = self.scene.pose(task.target).position
+        above = (target[0], target[1], target[2] + self.scene.objects[task.target].spec.extent[2]
+                 + _TOOL_LIFT[task.skill])
+        heading = pb.getEulerFromQuaternion(held.orientation)[2] + swing
+        return Pose(above, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading))))
 
     def _execute(self, motion: str, task: SceneTask) -> Outcome:
         scene, arm = self.scene, self.arm
         moved = scene.objects[task.moved]
         body_pose = scene.pose(task.moved)
-        start, hand_in_frame = self._grasp_frame(task, body_pose)
-        tool = task.skill in _TOOL_SKILLS
-        frame_in_body = _tool_tilt(task.skill).inverse() if tool else body_pose.inverse().compose(start)
-        grasp = start.compose(hand_in_frame)
-        above = grasp.compose(Pose((0.0, 0.0, -_APPROACH)))
-        self._move_joints(self.arm.solve_from_home(above)[0])
-        self._line(grasp)
-        miss = self._settle_at(grasp)
-        if miss > _GRASP_TOLERANCE:
-            return Outcome(False, {"grasp_error_m": round(miss, 4)})
-        arm.grasp(moved.body)
-        scene.settle(0.1)
+        kept, self.kept = self.kept, None
+        holding = kept is not None and kept[0] == task.moved and arm.held == moved.body
+        if holding:
+            body_pose = kept[1]  # it goes back where it lay before the scoop
+        choice = self._choose_grasp(motion, task, scene.pose(task.moved), arm.hand_pose() if holding else None)
+        if isinstance(choice, Outcome):
+            return choice
+        grasp_choice, reach = choice
+        frame_in_body = grasp_choice.frame_in_body
+        if not holding:
+            grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
+            self.move_to(grasp.compose(Pose((0.0, 0.0, -_APPROACH))))
+            self._line(grasp)
+            miss = self._settle_at(grasp)
+            if miss > _GRASP_TOLERANCE:
+                return Outcome(False, {"grasp_error_m": round(miss, 4)},
+                               f"the hand missed its grasp by {miss:.3f} m (tolerance {_GRASP_TOLERANCE} m)")
+            arm.grasp(moved.body)
+            scene.settle(0.1)
         held = scene.pose(task.moved).compose(frame_in_body)
         to_hand = held.inverse().compose(arm.hand_pose())
-        if tool:
-            target = scene.pose(task.target).position
-            above = (target[0], target[1], target[2] + scene.objects[task.target].spec.extent[2]
-                     + _TOOL_LIFT[task.skill])
-            level = pb.getQuaternionFromEuler((0.0, 0.0, pb.getEulerFromQuaternion(held.orientation)[2]))
-            self._transit(Pose(above, tuple(level)).compose(to_hand))
+        if grasp_choice.lift is not None:
+            self._transit(grasp_choice.lift.compose(to_hand))
             held = scene.pose(task.moved).compose(frame_in_body)
+            to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
-        tips = self._follow([Pose(tuple(v[:3]), tuple(pb.getQuaternionFromEuler(v[3:6]))).compose(to_hand)
-                             for v in path], task.moved, task.target)
-        if task.skill == "pick-and-place":
+        stirring = task.skill in ("stir", "mix")
+        before = self._contents_in(task) if stirring else None
+        cutting = task.skill == "chop"
+        if cutting:
+            self._pass_through(task, False)
+        tips = self.follow([_pose_of(v).compose(to_hand) for v in path], task.moved,
+                            None if cutting else task.target, record=True)
+        outcome = self._outcome(task, tips, before, body_pose, body_pose.compose(frame_in_body).compose(to_hand),
+                                pb.getEulerFromQuaternion(held.orientation)[2])
+        return Outcome(outcome.done, {**outcome.measurements, **reach}, outcome.cause)
+
+    def _crack(self, task: SceneTask) -> Outcome:
+        """Crack the held egg where it is: it gives way to its contents' spheres, which fall; check they land inside."""
+        scene = self.scene
+        egg = scene.objects.pop(task.moved)
+        where = pb.getBasePositionAndOrientation(egg.body, physicsClientId=scene.client)[0]
+        self.arm.release()
+        pb.removeBody(egg.body, physicsClientId=scene.client)
+        for name in task.contents:
+            made = scene.add_contents(name.split("#")[0], task.target, at=tuple(where))
+            if made.name != name:
+                raise SimulationError(f"staged {name!r} became {made.name!r}")
+        scene.settle(1.0)
+        outcome = check_poured(scene, task.contents, task.target, None)
+        self._line(Pose(tuple(np.add(self.arm.hand_pose().position, (0.0, 0.0, 0.1))), self.arm.hand_pose().orientation))
+        return outcome
+
+    def _pass_through(self, task: SceneTask, collide: bool) -> None:
+        """Let the held knife pass through the bodies of the object it cuts (or collide with them again)."""
+        knife = self.scene.objects[task.moved].body
+        for body in self.scene.bodies(task.target):
+            pb.setCollisionFilterPair(knife, body, -1, -1, int(collide), physicsClientId=self.scene.client)
+
+    def _cut(self, task: SceneTask, tips: np.ndarray, heading: float) -> Outcome:
+        """Where the knife's strokes (its frame at ``tips``, world) went through the object: split it, count the pieces."""
+        expected = expected_pieces(task.states_of(self.scene.objects[task.target].label))
+        edges = tips  # a knife's frame is at the middle of its edge
+        normal = np.array([-math.sin(heading), math.cos(heading), 0.0])
+        offsets = cut_offsets(self.scene, task.target, edges, normal, 1 if expected == 2 else MAX_CUTS)
+        self._pass_through(task, True)
+        pieces = split(self.scene, task.target, offsets, normal) if offsets else len(self.scene.bodies(task.target))
+        return check_cut(pieces, expected, offsets)
+
+    def _outcome(self, task: SceneTask, tips: np.ndarray, before: np.ndarray | None, table_pose: Pose,
+                 put_back: Pose, heading: float) -> Outcome:
+        """Finish the step (let go, or put the container or tool back at ``put_back``) and check its outcome.
+
+        ``table_pose`` is where the moved body lay before the step (a spoon
+        the next step uses is kept, to go back there afterwards).
+
+        ``tips`` are the moved body's positions during the motion (in the
+        target's frame; in the world for a cut, whose knife had ``heading``).
+        """
+        scene = self.scene
+        if task.skill == "crack":
+            return self._crack(task)
+        if task.skill in _PLACING:
             self._let_go()
-            self.placed[task.target] = self.placed.get(task.target, 0) + 1
             scene.settle_until_still(task.moved, STILL_SPEED, 0.5, at_most=1.5)
+            if task.skill in LID_SKILLS:
+                return check_covered(scene, task.moved, task.target, task.skill == "cover")
+            self.placed[task.target] = self.placed.get(task.target, 0) + 1
             return check_placed(scene, task.moved, task.target)
         if task.skill == "scoop":
-            outcome = check_scooped(scene, task.moved, task.contents)
-        elif task.skill in ("stir", "mix"):
-            outcome = check_stirred(scene, task.target, tips)
+            carried, spheres = carried_spheres(scene, task.moved, task.contents)
+            self.carried[task.moved] = carried
+            outcome = check_scooped(carried, spheres)
+            following = self.following
+            if following is not None and following.moved == task.moved and following.skill in ("pour", "spread"):
+                here = self.arm.hand_pose()  # keep the spoon and its load for the next step
+                self._line(Pose((here.position[0], here.position[1], here.position[2] + 0.08), here.orientation))
+                self.kept = (task.moved, table_pose)
+                return outcome
+        elif task.skill == "chop":
+            outcome = self._cut(task, tips, heading)
+        elif task.skill == "spread":
+            scene.settle(0.3)
+            outcome = check_spread(scene, self.carried.pop(task.moved, ()), task.target)
+        elif before is not None:
+            outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:
             scene.settle(0.6)
-            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle")
-        self._transit(body_pose.compose(frame_in_body).compose(to_hand))
+            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle",
+                                   self.carried.pop(task.moved, None))
+        self._transit(put_back)
         self._let_go()
         scene.settle(0.3)
         return outcome
@@ -251,7 +529,11 @@ class StepExecutor:
         """Generate the step's motion of frame ``held`` (as it is now) to the target.
 
         The motion is generated in ``held``'s heading (its yaw) and turned
-        back: positions about the start, yaw by the heading.
+        back: positions about the start, yaw by the heading. The generation
+        fits its constraints by least squares, so its first sample may lie a
+        few centimetres from ``held``: the first :data:`_LEAD_IN` of the path
+        is blended from ``held`` into it (minimum jerk), so the hand starts
+        where it is.
         """
         heading = pb.getEulerFromQuaternion(held.orientation)[2]
         to_task = Pose(held.position, tuple(pb.getQuaternionFromEuler((0.0, 0.0, heading)))).inverse()
@@ -261,10 +543,16 @@ class StepExecutor:
         first = generate_motion(motion, start, self.lam, self.library).values
         target = self.scene.objects[task.target]
         stack = self._stack_top(task) if task.skill == "pick-and-place" else None
+        goal = self._free_spot(task) if task.skill == "uncover" else self.scene.pose(task.target)
         keys = key_constraints(task.skill, first, self.scene.objects[task.moved].spec, target.spec,
-                               to_task.compose(self.scene.pose(task.target)), self.placed.get(task.target, 0),
-                               None if stack is None else stack - held.position[2])
+                               to_task.compose(goal), self.placed.get(task.target, 0),
+                               None if stack is None else stack - held.position[2], self.piece_by_piece)
         path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
+        if task.skill == "chop":  # the knife is lifted over the object: its approach is not needed
+            path = path[max(0, stroke_start(first) - round(len(path) * _LEAD_IN)):]
+        lead = max(2, round(len(path) * _LEAD_IN))
+        blend = 1.0 - minimum_jerk(np.linspace(0.0, 1.0, lead))
+        path[:lead] += blend[:, None] * (np.array(list(start[1].values())) - path[0])
         cos, sin = math.cos(heading), math.sin(heading)
         x, y = path[:, 0].copy(), path[:, 1].copy()
         path[:, 0] = held.position[0] + cos * x - sin * y
@@ -272,6 +560,29 @@ class StepExecutor:
         path[:, 2] += held.position[2]
         path[:, 5] += heading
         return path
+
+    def _contents_in(self, task: SceneTask) -> np.ndarray:
+        """The positions (N, 3) of the pieces of ``task``'s contents, in its target's frame."""
+        return to_local(self.scene.pose(task.target), piece_positions(self.scene, task.contents))
+
+    def _free_spot(self, task: SceneTask) -> Pose:
+        """Where on the table a lid taken off ``task.target`` goes: beside it, clearest of the other bodies."""
+        centre = np.array(self.scene.pose(task.target).position)
+        away = self.scene.objects[task.target].spec.footprint_radius + \
+            self.scene.objects[task.moved].spec.footprint_radius + 0.03
+        others = [(np.array(self.scene.pose(name).position[:2]), obj.spec.footprint_radius)
+                  for name, obj in self.scene.objects.items()
+                  if obj.body is not None and name not in (task.moved, task.target)]
+
+        def clearance(spot: np.ndarray) -> float:
+            reach = math.hypot(*spot)
+            inside = 0.0 if 0.35 <= reach <= 0.65 else -1.0
+            return inside + min((float(np.linalg.norm(spot - xy)) - radius for xy, radius in others), default=1.0)
+
+        spots = [centre[:2] + away * np.array([math.cos(a), math.sin(a)])
+                 for a in np.linspace(0.0, 2.0 * math.pi, 12, endpoint=False)]
+        best = max(spots, key=clearance)
+        return Pose((float(best[0]), float(best[1]), 0.0))
 
     def _stack_top(self, task: SceneTask) -> float | None:
         """The height of the top of the rigid bodies lying on a flat target (None when nothing does)."""
@@ -286,18 +597,22 @@ class StepExecutor:
                 and self.scene.pose(name).position[2] > centre[2] + 0.5 * target.spec.extent[2]]
         return max(tops, default=None)
 
-    def _follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None) -> np.ndarray:
+    def follow(self, targets: list[Pose], name: str | None = None, frame: str | None = None,
+                record: bool = False) -> np.ndarray:
         """Track hand poses ``targets``, one per 10 ms.
 
         Returns the positions (N, 3) of the object ``name`` at each sample,
-        in the frame of the body ``frame`` as it is at that sample.
+        in the frame of the body ``frame`` as it is at that sample. With
+        ``record`` (the FOON motion) the planned and reached hand positions
+        are kept for the path check.
         """
         positions = []
         for target in targets:
             self.arm.command(self.arm.solve(target))
             self.scene.step(self.substeps)
-            reached = self.arm.hand_pose().position
-            self.tracking_error = max(self.tracking_error, math.dist(reached, target.position))
+            if record:
+                self.planned.append(target.position)
+                self.reached.append(self.arm.hand_pose().position)
             if name is not None:
                 position = np.array([self.scene.pose(name).position])
                 positions.append(to_local(self.scene.pose(frame), position)[0] if frame else position[0])
@@ -318,19 +633,24 @@ class StepExecutor:
             miss = math.dist(self.arm.hand_pose().position, target.position)
             if miss <= 0.005:
                 return miss
-            self._follow([target])
+            self.follow([target])
         return math.dist(self.arm.hand_pose().position, target.position)
 
-    def _line(self, target: Pose, speed: float = TRANSIT_SPEED) -> None:
-        """Move the hand along a straight line to ``target`` (a transit move)."""
+    def line_poses(self, target: Pose, speed: float = TRANSIT_SPEED) -> list[Pose]:
+        """Hand poses every 10 ms along a straight line (and a slerp) from where the hand is to ``target``."""
         here = self.arm.hand_pose()
         distance = min(math.dist(here.position, target.position), _LONGEST_TRANSIT)
         count = max(10, math.ceil(distance / speed / _SAMPLE_PERIOD))
-        poses = [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
-                      _slerp(here.orientation, target.orientation, k / count)) for k in range(1, count + 1)]
-        error = self.tracking_error
-        self._follow(poses)
-        self.tracking_error = error
+        return [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
+                     _slerp(here.orientation, target.orientation, k / count)) for k in range(1, count + 1)]
+
+    def move_to(self, target: Pose) -> None:
+        """A joint-space move to the posture reaching ``target``, solved from the home posture."""
+        self._move_joints(self.arm.solve_from_home(target)[0])
+
+    def _line(self, target: Pose, speed: float = TRANSIT_SPEED) -> None:
+        """Move the hand along a straight line to ``target`` (a transit move)."""
+        self.follow(self.line_poses(target, speed))
 
     def _transit(self, target: Pose) -> None:
         """Move the hand to ``target`` over the safe height: up, across, down."""
