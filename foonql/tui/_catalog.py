@@ -9,9 +9,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from foonql import RetrievalIndex, build_index
-from foonql import FoonNetwork, FunctionalUnit, ObjectNode, normalize_label
-from foonql import KnowledgeBase
+from foonql import (
+    FoonNetwork,
+    FunctionalUnit,
+    KnowledgeBase,
+    ObjectNode,
+    RetrievalIndex,
+    build_index,
+    normalize_label,
+)
 
 __all__ = ["CATEGORIES", "Catalog", "unit_title"]
 

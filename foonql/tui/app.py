@@ -20,12 +20,8 @@ from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.widgets import Footer, Header, Static, TabbedContent, TabPane
 
-from foonql import centrality, frequency
+from foonql import KnowledgeBase, Session, SimulateResult, centrality, default_kb, frequency, open_kb, stats
 from foonql.errors import FoonqlError
-from foonql import default_kb, open_kb, stats
-from foonql import SimulateResult
-from foonql import Session
-from foonql import KnowledgeBase
 from foonql.tui._annotation import LabelVocabulary, save_draft
 from foonql.tui._catalog import Catalog
 from foonql.tui.widgets import (

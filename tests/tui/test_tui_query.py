@@ -47,6 +47,7 @@ async def test_an_unreachable_goal_shows_what_is_missing(app):
         tree = app.query_one("#task-tree", Tree)
         assert str(tree.root.label).startswith("no task tree for bread (toasted, buttered, on [plate])")
         assert _labels(tree.root)[0] == "missing"
+        assert all(label.startswith('"') for label in _labels(tree.root.children[0]))  # FoonQL notation
         assert app.query_one(ResultsView).query_one("#result-list", OptionList).option_count == 2
 
 

@@ -12,8 +12,8 @@ from textual.message import Message
 from textual.suggester import Suggester, SuggestFromList
 from textual.widgets import Button, Input, Label, Static
 
-from foonql.errors import FoonqlError
 from foonql import MergeReport
+from foonql.errors import FoonqlError
 from foonql.tui.widgets._checkbox import StateCheckbox
 from foonql.tui._annotation import (
     AnnotationDraft,

@@ -10,8 +10,8 @@ from textual.containers import Vertical
 from textual.timer import Timer
 from textual.widgets import Static
 
-from foonql.errors import FoonqlError
 from foonql import MakeResult, StatementResult
+from foonql.errors import FoonqlError
 from foonql.tui.widgets._query_editor import QueryEditor
 from foonql.tui.widgets._results import ResultsView
 

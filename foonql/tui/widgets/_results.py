@@ -9,8 +9,7 @@ from textual.app import ComposeResult
 from textual.containers import Vertical, VerticalScroll
 from textual.widgets import ContentSwitcher, DataTable, OptionList, Static
 
-from foonql import FunctionalUnit
-from foonql import MakeResult, SimulateResult, StatementResult, StatsResult
+from foonql import FunctionalUnit, MakeResult, SimulateResult, StatementResult, StatsResult
 from foonql.tui.widgets._task_tree_view import TaskTreeView
 
 __all__ = ["ResultsView", "result_table"]

@@ -9,8 +9,7 @@ from textual.containers import Horizontal, Vertical
 from textual.message import Message
 from textual.widgets import Button, Input, ProgressBar, RichLog, Static
 
-from foonql import SimulateResult
-from foonql import StepResult, format_run
+from foonql import SimulateResult, StepResult, format_run
 
 __all__ = ["SimulationLog", "STATUS_STYLES"]
 

@@ -10,8 +10,7 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Label, OptionList, Tree
 from textual.widgets.tree import TreeNode
 
-from foonql import ObjectNode, TaskTree
-from foonql import step_command
+from foonql import ObjectNode, TaskTree, render_object, step_command
 
 __all__ = ["TaskTreeView", "step_producers"]
 
@@ -64,7 +63,7 @@ class TaskTreeView(Horizontal):
                 if items:
                     branch = widget.root.add(title, expand=True)
                     for item in items:
-                        branch.add_leaf(Text(str(item)))
+                        branch.add_leaf(Text(render_object(item)))  # FoonQL: pastes into a KITCHEN
             widget.root.expand()
             steps.add_option("(nothing to do)")
             return
