@@ -30,6 +30,7 @@ _LAYERS = {
                      "Subgraph", "TaskTree", "normalize_label"),
     "foonql.formats": ("read_foon", "write_foon", "generate_foon", "validate_foon", "check_foon",
                        "iter_foon_files", "read_subgraph", "read_kitchen", "read_cost_table"),
+    "foonql.formats.pddl": ("pddl_for_goal", "write_pddl"),
     "foonql.rdf": ("KnowledgeBase", "MergeReport"),
     "foonql.rdf.validate": ("validate_kb",),
     "foonql.kb": ("open_kb", "default_kb", "load", "stats", "export", "export_text", "dataset_dir",
@@ -37,8 +38,8 @@ _LAYERS = {
     "foonql.normalize": ("build_label_index", "read_aliases", "read_inputs", "read_index", "normalize_files",
                          "find_duplicates", "generate_proposals", "open_wordnet", "LabelIndex",
                          "DuplicateReport", "INDEX_FILE", "RECORDS_FILE"),
-    "foonql.algorithms": ("build_index", "RetrievalIndex", "retrieve_task_tree"),
-    "foonql.analysis": ("centrality", "frequency", "projection", "projection_summary", "write_projection",
+    "foonql.algorithms": ("build_index", "default_kitchen", "RetrievalIndex", "retrieve_task_tree"),
+    "foonql.analysis": ("centrality", "frequency", "composite_counts", "projection", "projection_summary", "write_projection",
                         "plot_centrality", "plot_frequency", "draw_units", "select_units", "CentralityRow"),
     "foonql.motion": ("generate_motion", "plan_trajectories", "load_library", "motions_dir", "DEGREES",
                       "MOTION_SPECS", "MotionModel"),
@@ -51,6 +52,7 @@ _LAYERS = {
     "foonql.query": ("Session", "parse_query", "parse_object", "parse_states", "quote_string", "render_object",
                      "tokenize", "is_keyword", "step_command", "StatementResult", "MakeResult", "SimulateResult",
                      "StatsResult"),
+    "foonql.query.resolve": ("Vocabulary",),
 }
 _HOMES = {name: module for module, names in _LAYERS.items() for name in names}
 

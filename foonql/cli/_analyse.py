@@ -14,9 +14,13 @@ from foonql.choices import (
     ANALYSIS_LEVEL,
     ANALYSIS_TOP,
     CENTRALITY_BOTTOM,
+    CENTRALITY_CONVENTION,
+    CENTRALITY_CONVENTIONS,
     CENTRALITY_DIRECTION,
     CENTRALITY_DIRECTIONS,
     CENTRALITY_MEASURES,
+    FREQUENCY_COMPOSITE,
+    FREQUENCY_COMPOSITES,
     FREQUENCY_COUNT,
     FREQUENCY_COUNTS,
     FREQUENCY_KINDS,
@@ -54,12 +58,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help=f"centrality: also the N last rows (default {CENTRALITY_BOTTOM})")
     parser.add_argument("--measure", choices=(*CENTRALITY_MEASURES, "all"), default="all",
                         help="centrality measure (default: all three)")
-    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default=CENTRALITY_DIRECTION,
-                        help="centrality: which edges count (default undirected, as in the paper)")
+    parser.add_argument("--direction", choices=CENTRALITY_DIRECTIONS, default=None,
+                        help=f"centrality: which edges count (default {CENTRALITY_DIRECTION}, as in the paper; "
+                             "out with --like reference)")
+    parser.add_argument("--like", choices=CENTRALITY_CONVENTIONS, default=CENTRALITY_CONVENTION,
+                        help="centrality: foonql's definitions (default) or the reference tools' (directed "
+                             "out-edges, identity diagonal, their Katz alpha; their scores)")
     parser.add_argument("--of", choices=FREQUENCY_KINDS, default=None,
                         help=f"frequency: of motions, objects or states (default {FREQUENCY_OF})")
     parser.add_argument("--count", choices=FREQUENCY_COUNTS, default=FREQUENCY_COUNT,
                         help="frequency: count merged units (default) or every annotated occurrence")
+    parser.add_argument("--composites", choices=FREQUENCY_COMPOSITES, default=FREQUENCY_COMPOSITE,
+                        help="frequency of motions: count pour* under pour (default, as the reference "
+                             "does) or apart")
     parser.add_argument("--format", choices=("text", "json", "csv"), default="text")
     parser.add_argument("--plot", type=output_file, metavar="FILE.png|FILE.svg", default=None,
                         help="centrality, frequency: also draw a chart to this file")
@@ -93,6 +104,7 @@ def run_analyse(args: argparse.Namespace) -> int:
 def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
     from foonql import (
         centrality,
+        composite_counts,
         frequency,
         plot_centrality,
         plot_frequency,
@@ -105,17 +117,22 @@ def _run_view(args: argparse.Namespace, kb: KnowledgeBase) -> None:
     if args.view == "centrality":
         measures = CENTRALITY_MEASURES if args.measure == "all" else (args.measure,)
         rows = [row for measure in measures
-                for row in centrality(kb, measure, level, args.top, args.bottom, args.direction)]
+                for row in centrality(kb, measure, level, args.top, args.bottom, args.direction, args.like)]
+        direction = args.direction or ("out" if args.like == "reference" else CENTRALITY_DIRECTION)
+        described = f"{direction}, like the reference" if args.like == "reference" else direction
         header = ("measure", "rank", "name", "object", "kind", "score")
         _emit(args.format, header, [(r.measure, r.rank, r.name, r.object, r.kind, r.score) for r in rows],
-              lambda: _centrality_text(rows, level, args.direction))
+              lambda: _centrality_text(rows, level, described))
         if args.plot:
-            plot_centrality(rows, args.plot, title=f"Object centrality, level {level} ({args.direction})")
+            plot_centrality(rows, args.plot, title=f"Object centrality, level {level} ({described})")
     elif args.view == "frequency":
         of = args.of or FREQUENCY_OF
-        rows = frequency(kb, of, args.top, args.count)
+        rows = frequency(kb, of, args.top, args.count, args.composites)
+        composites = composite_counts(kb, args.count) if of == "motions" and args.composites == "fold" else {}
         _emit(args.format, ("label", "count"), rows,
-              lambda: [f"{of} by {args.count}", *(f"{count:>7}  {label}" for label, count in rows)])
+              lambda: [f"{of} by {args.count}",
+                       *(f"{count:>7}  {label}" + (f"  ({composites[label]} of them {label}*)"
+                                                    if label in composites else "") for label, count in rows)])
         if args.plot:
             counted = "functional units" if args.count == "units" else "annotated occurrences"
             plot_frequency(rows, args.plot, title=f"{len(rows)} most frequent {of}", counted=counted)
