@@ -60,6 +60,7 @@ __all__ = [
     "Frequency",
     "Projection",
     "Export",
+    "ExportPddl",
     "Stats",
     "Sparql",
     "DegreeValue",
@@ -343,6 +344,17 @@ class Export(Node):
 
 
 @dataclass(frozen=True, slots=True)
+class ExportPddl(Node):
+    """``EXPORT PDDL FOR MAKE goal GIVEN kitchen [AT LEVEL n] TO "name.pddl" ;``: a planning task.
+
+    ``make`` holds the goal, the kitchen and the level (no strategy or costs).
+    """
+
+    make: Make
+    path: str
+
+
+@dataclass(frozen=True, slots=True)
 class Stats(Node):
     """``STATS ;``: counts of the knowledge base."""
 
@@ -423,7 +435,7 @@ Check: TypeAlias = AssertFound | AssertMeasure | AssertUsesMotion | AssertUsesOb
 
 Statement: TypeAlias = (
     Load | DefineKitchen | ReadKitchen | DefineCosts | Make | Simulate | ShowUnits | ShowLabels
-    | Centrality | Frequency | Projection | Export | Stats | Sparql | GenerateMotion | Check
+    | Centrality | Frequency | Projection | Export | ExportPddl | Stats | Sparql | GenerateMotion | Check
 )
 
 

@@ -41,6 +41,7 @@ from foonql.query.notation import (
     EQUALS,
     EXPORT,
     FOUND,
+    FOR,
     FRAMES,
     FREQUENCY,
     FROM,
@@ -59,6 +60,7 @@ from foonql.query.notation import (
     OBJECT,
     OBJECTS,
     OF,
+    PDDL,
     PLOT,
     PROJECTION,
     SEED,
@@ -341,10 +343,22 @@ projection = _statement(
     lambda t, span: ast.Projection(t.get("level"), t.get("path"), span=span),
     "a PROJECTION statement",
 )
-# export ::= "EXPORT" format "TO" string ";"
+def _export(tokens: pp.ParseResults, span: Span) -> ast.Export | ast.ExportPddl:
+    if "format" in tokens:
+        return ast.Export(tokens["format"], tokens["path"], span=span)
+    return ast.ExportPddl(tokens["make"], tokens["path"], span=span)
+
+
+# (the MAKE that EXPORT PDDL names, as a node of its own)
+_pddl_make = _Node(make_head + pp.Opt(at_level),
+                   lambda t, span: ast.Make(t["goal"], t["kitchen"], level=t.get("level"), span=span))
+
+# export ::= "EXPORT" ( format | "PDDL" "FOR" make_head at_level? ) "TO" string ";"
 export = _statement(
-    EXPORT - export_format("format") - TO - string_literal("path") - SEMI,
-    lambda t, span: ast.Export(t["format"], t["path"], span=span),
+    EXPORT - (export_format("format") | (PDDL - FOR - _pddl_make("make"))).set_name(
+        _either([f"`{word}`" for word in (*tokens.EXPORT_WORDS, "pddl")]))
+    - TO - string_literal("path") - SEMI,
+    _export,
     "an EXPORT statement",
 )
 # stats ::= "STATS" ";"

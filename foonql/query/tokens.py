@@ -109,8 +109,8 @@ STATEMENT_KEYWORDS = (
 """The words a statement starts with."""
 
 CLAUSE_KEYWORDS = (
-    "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
-    "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PLOT", "RATE", "SEED",
+    "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOR", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
+    "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PDDL", "PLOT", "RATE", "SEED",
     "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE",
 )
 """The words inside statements."""

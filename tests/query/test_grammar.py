@@ -136,6 +136,8 @@ CASES = {
     "PROJECTION ;": ast.Projection(span=HERE),
     'PROJECTION AT LEVEL 1 TO "projection" ;': ast.Projection(1, "projection", span=HERE),
     'EXPORT TURTLE TO "foon.ttl" ;': ast.Export("turtle", "foon.ttl", span=HERE),
+    'EXPORT PDDL FOR MAKE "tea" GIVEN home AT LEVEL 2 TO "tea.pddl" ;':
+        ast.ExportPddl(make(ast.Phrase("tea", span=HERE), HOME, level=2), "tea.pddl", span=HERE),
     'export JsonLD to "foon.jsonld" ;': ast.Export("jsonld", "foon.jsonld", span=HERE),
     "STATS ;": ast.Stats(span=HERE),
     'SPARQL """SELECT * WHERE { ?s ?p "a\\n" } -- kept""" ;':

@@ -29,7 +29,7 @@ MISTAKES = {
         "did you mean `USING`?"),
     "misspelt value keyword": (
         'EXPORT TURTEL TO "foon.ttl" ;',
-        "q.fql:1:8: expected `turtle`, `ntriples`, `jsonld`, `foon` or `json` after `EXPORT`, "
+        "q.fql:1:8: expected `turtle`, `ntriples`, `jsonld`, `foon`, `json` or `pddl` after `EXPORT`, "
         "found `TURTEL`; did you mean `turtle`?"),
     "unknown strategy": (
         'MAKE "x" GIVEN home USING greedy ;',

@@ -14,6 +14,7 @@ from foonql.query.statements.analysis import CENTRALITY, FREQUENCY, PROJECTION
 from foonql.query.statements.check import ASSERT
 from foonql.query.statements.costs import COSTS
 from foonql.query.statements.export import EXPORT, STATS
+from foonql.query.statements.export_pddl import EXPORT_PDDL
 from foonql.query.statements.generate import GENERATE
 from foonql.query.statements.kitchen import KITCHEN, KITCHEN_FROM
 from foonql.query.statements.load import LOAD
@@ -26,7 +27,7 @@ __all__ = ["Operation", "StatementKind", "STATEMENTS", "BY_SYNTAX", "BY_OPERATIO
 
 STATEMENTS: tuple[StatementKind, ...] = (
     LOAD, KITCHEN, KITCHEN_FROM, COSTS, MAKE, SIMULATE, SHOW_UNITS, SHOW_LABELS, CENTRALITY, FREQUENCY,
-    PROJECTION, EXPORT, STATS, SPARQL, GENERATE, ASSERT,
+    PROJECTION, EXPORT, EXPORT_PDDL, STATS, SPARQL, GENERATE, ASSERT,
 )
 """The declaration of every statement."""
 
