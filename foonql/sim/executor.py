@@ -30,7 +30,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 import pybullet as pb
 
-from foonql.errors import FoonqlError, SimulationError
+from foonql.errors import FoonqlError
 from foonql.motion import MotionLibrary, generate_motion
 from foonql.motion.demonstrations import minimum_jerk
 from foonql.sim.bodies import grasp_offset
@@ -455,9 +455,7 @@ class StepExecutor:
         self.arm.release()
         pb.removeBody(egg.body, physicsClientId=scene.client)
         for name in task.contents:
-            made = scene.add_contents(name.split("#")[0], task.target, at=tuple(where))
-            if made.name != name:
-                raise SimulationError(f"staged {name!r} became {made.name!r}")
+            scene.add_contents(name.split("#")[0], task.target, at=tuple(where), name=name)
         scene.settle(1.0)
         outcome = check_poured(scene, task.contents, task.target, None)
         self._line(Pose(tuple(np.add(self.arm.hand_pose().position, (0.0, 0.0, 0.1))), self.arm.hand_pose().orientation))

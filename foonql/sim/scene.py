@@ -87,6 +87,8 @@ class KitchenScene:
         self.shapes = shapes if shapes is not None else load_shape_table()
         self.rng = np.random.default_rng(seed)
         self.objects: dict[str, SceneObject] = {}
+        self.reserved: set[str] = set()
+        """Names kept for objects a step will make (an egg's contents), so others are not given them."""
         self.awake: set[str] = set()
         """Objects kept awake (:meth:`keep_awake`); every other one sleeps once at rest."""
         self.heat_on: dict[str, bool] = {}
@@ -140,7 +142,7 @@ class KitchenScene:
 
     def _unique_name(self, label: str) -> str:
         name, count = label, 1
-        while name in self.objects:
+        while name in self.objects or name in self.reserved:
             count += 1
             name = f"{label}#{count}"
         return name
@@ -154,11 +156,12 @@ class KitchenScene:
         return obj
 
     def add_contents(self, label: str, container: str, count: int | None = None,
-                     at: tuple[float, float, float] | None = None) -> SceneObject:
+                     at: tuple[float, float, float] | None = None, name: str | None = None) -> SceneObject:
         """Fill the container named ``container`` with the spheres of pourable ``label``.
 
         With ``at`` the spheres start in a small cluster there instead (an
-        egg's contents where it was cracked, falling into the container).
+        egg's contents where it was cracked, falling into the container);
+        ``name`` is a name :attr:`reserved` for them.
         """
         spec = self.shapes.lookup(label)
         if not spec.is_pourable:
@@ -178,7 +181,8 @@ class KitchenScene:
             pb.changeDynamics(sphere, -1, lateralFriction=spec.friction, rollingFriction=0.0001,
                               spinningFriction=0.0001, restitution=0.0,
                               activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
-        obj = SceneObject(self._unique_name(label), label, spec, spheres=spheres, container=container)
+        self.reserved.discard(name)
+        obj = SceneObject(name or self._unique_name(label), label, spec, spheres=spheres, container=container)
         self.objects[obj.name] = obj
         holder.contents.append(obj.name)
         return obj

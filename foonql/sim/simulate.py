@@ -97,6 +97,7 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
     held: dict[str, int] = {}
     for placement in staging.placements:
         if placement.by_step:
+            scene.reserved.add(placement.name)
             continue
         spec = scene.shapes.lookup(placement.label)
         if placement.holder is None:
