@@ -57,10 +57,14 @@ def main() -> None:
     print(f"\nmost frequent motions without a skill: {', '.join(f'{m} ({c})' for m, c in missing.most_common(12))}")
     step = max(1, len(files) // max(args.sample, 1))
     sample = files[::step][:args.sample]
-    statuses, cpu, sim = Counter(), 0.0, 0.0
+    statuses, cpu, sim, crashed = Counter(), 0.0, 0.0, []
     for path in sample:
         start = time.process_time()
-        run = simulate_task_sequence(list(read_foon(path).units))
+        try:
+            run = simulate_task_sequence(list(read_foon(path).units))
+        except Exception as exc:  # a crash is a result to report here, not to hide
+            crashed.append(f"{path.name}: {type(exc).__name__}: {exc}")
+            continue
         cpu += time.process_time() - start
         sim += run.sim_time
         statuses.update(step.status for step in run.steps)
@@ -69,6 +73,8 @@ def main() -> None:
           f"{statuses['done']} done, {statuses['failed']} failed, {statuses['not simulated']} not simulated; "
           f"done among simulated {100 * statuses['done'] / max(simulated, 1):.0f}%; "
           f"{sim:.0f} s simulated in {cpu:.0f} CPU s ({sim / max(cpu, 1e-9):.1f}x per CPU second)")
+    for line in crashed:
+        print(f"crashed: {line}")
 
 
 if __name__ == "__main__":
