@@ -157,3 +157,13 @@ def test_an_egg_cracked_over_the_bowl_fills_it_and_one_cracked_beside_it_does_no
     assert step.skill == "crack" and step.status == ("done" if done else "failed"), step
     assert step.measurements["pieces"] > 0
     assert (step.measurements["fraction_in_target"] >= 0.8) is done
+
+
+@pytest.mark.sim
+def test_a_spoon_kept_after_its_scoop_pours_exactly_the_spheres_it_carried(recipes_dir):
+    units = list(read_foon(recipes_dir / "cup_of_tea.txt").units)[7:9]
+    scoop, pour = simulate_task_sequence(units).steps
+    assert scoop.skill == "scoop" and pour.skill == "pour"
+    assert pour.measurements["pieces"] == scoop.measurements["spheres_carried"]
+    if pour.status == "done":
+        assert pour.measurements["pieces"] > 0 and pour.measurements["fraction_in_target"] >= 0.8

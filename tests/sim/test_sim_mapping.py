@@ -108,3 +108,12 @@ def test_pouring_milk_that_is_in_a_carton_moves_the_carton():
     for unit in (both, milk_only):
         staging = stage_units([unit], default_library(), load_shape_table())
         assert staging.steps[0].task == SceneTask("pour", "carton", "cup", ("milk",), (("milk", ("in",)),))
+
+
+def test_a_pour_from_a_spoon_after_a_scoop_pours_what_the_scoop_took(recipes_dir):
+    from foonql.formats import read_foon
+
+    units = list(read_foon(recipes_dir / "cup_of_tea.txt").units)[7:9]
+    scoop, pour = stage_units(units, default_library(), load_shape_table()).steps
+    assert (scoop.task.skill, scoop.task.moved, scoop.task.contents) == ("scoop", "spoon", ("sugar",))
+    assert (pour.task.skill, pour.task.moved, pour.task.contents) == ("pour", "spoon", ("sugar",))
