@@ -35,14 +35,17 @@ def _digest(canonical: str) -> str:
     return hashlib.blake2b(canonical.encode("utf-8"), digest_size=10).hexdigest()
 
 
+@lru_cache(maxsize=65536)
 def object_type_iri(label: str) -> URIRef:
     return URIRef(f"{_BASE}object/{quote(label, safe='')}")
 
 
+@lru_cache(maxsize=65536)
 def state_type_iri(label: str) -> URIRef:
     return URIRef(f"{_BASE}state/{quote(label, safe='')}")
 
 
+@lru_cache(maxsize=65536)
 def motion_type_iri(label: str) -> URIRef:
     return URIRef(f"{_BASE}motion/{quote(label, safe='')}")
 

@@ -13,11 +13,14 @@ cached and dropped whenever the store changes.
 
 from __future__ import annotations
 
+import gc
 import io
 import os
 import re
 import time
-from collections.abc import Mapping
+import traceback
+from collections.abc import Iterable, Mapping
+from itertools import islice
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
@@ -29,7 +32,8 @@ from rdflib.query import Result
 
 from foonql.errors import StoreError
 from foonql.model import FoonNetwork
-from foonql.rdf.namespace import PREFIXES
+from foonql.rdf import rollback
+from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
 __all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
@@ -58,6 +62,31 @@ def _plain(term: ox.NamedNode | ox.BlankNode | ox.Literal | None) -> str | int |
         if datatype == f"{_XSD}boolean":
             return term.value in ("true", "1")
     return term.value
+
+
+_TURTLE_HEADER = f"BASE <{FOONID}>\n" + "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
+
+
+class _TextStream(io.RawIOBase):
+    """A binary file reading the ``header`` then each of ``parts``, made as they are read."""
+
+    def __init__(self, parts: Iterable[str], header: str = ""):
+        self._parts = iter(parts)
+        self._pending = bytearray(header.encode("utf-8"))
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        while len(self._pending) < len(buffer):
+            chunk = list(islice(self._parts, 256))
+            if not chunk:
+                break
+            self._pending += ("\n".join(chunk) + "\n").encode("utf-8")
+        count = min(len(buffer), len(self._pending))
+        buffer[:count] = self._pending[:count]
+        del self._pending[:count]
+        return count
 
 
 def _bind(sparql: str, bindings: Mapping[str, rdflib.term.Node] | None) -> str:
@@ -149,7 +178,7 @@ class KnowledgeBase:
                     for row in results.get("results", {}).get("bindings", [])]
         prefixes = {prefix: str(iri) for prefix, iri in PREFIXES.items()}
         try:
-            solutions = self.graph.store._inner.query(_bind(sparql, bindings), prefixes=prefixes)
+            solutions = self.store.query(_bind(sparql, bindings), prefixes=prefixes)
             return [tuple(_plain(term) for term in solution) for solution in solutions]
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"query failed on {self.location}: {error}") from error
@@ -158,11 +187,19 @@ class KnowledgeBase:
         """Run the SELECT ``queries/<name>.rq``; rows of plain values."""
         return self.select(load_query(name), bindings)
 
-    def update(self, sparql: str) -> None:
-        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+    @property
+    def store(self) -> ox.Store:
+        """The Oxigraph store itself (not for a remote endpoint)."""
+        return self.graph.store._inner
+
+    def _check_writable(self) -> None:
         if self.read_only:
             raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
                              f"(foonql load {self.location} --kb DIR)")
+
+    def update(self, sparql: str) -> None:
+        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+        self._check_writable()
         text = _prefix_block() + sparql
         if self.kind == "remote":
             self.endpoint.update(text)
@@ -178,10 +215,55 @@ class KnowledgeBase:
         if self.kind == "remote":
             raise StoreError(f"cannot bulk-load into the remote endpoint {self.location}")
         try:
-            self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
+            self.store.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
         self.changed()
+
+    def add_statements(self, statements: Iterable[str]) -> None:
+        """Add Turtle ``statements`` (``s p o ; p o .``, IRIs relative to ``foonid:``) all or nothing.
+
+        In memory they are one transaction; on disk they stream into
+        Oxigraph's bulk loader in bounded memory, guarded by a checkpoint
+        (:mod:`foonql.rdf.rollback`), and the store is compacted at the end so
+        the next open costs what a compacted store's costs; a remote endpoint
+        gets one ``INSERT DATA``.
+        """
+        self._check_writable()
+        if self.kind == "remote":
+            self.endpoint.update(_prefix_block() + f"BASE <{FOONID}>\nINSERT DATA {{\n"
+                                 + "\n".join(statements) + "\n}")
+        elif self.location == "memory":
+            self._native_write(self.store.load, _TURTLE_HEADER + "\n".join(statements))
+        else:
+            self._bulk_write(statements)
+        self.changed()
+
+    def _native_write(self, write, data) -> None:
+        try:
+            write(data, format=ox.RdfFormat.TURTLE, to_graph=ox.DefaultGraph())
+        except (SyntaxError, ValueError, OSError) as error:
+            raise StoreError(f"cannot write into {self.location}: {error}") from error
+
+    def _bulk_write(self, statements: Iterable[str]) -> None:
+        folder = Path(self.location)
+        rollback.begin(self.store, folder)
+        try:
+            self._native_write(self.store.bulk_load, _TextStream(statements, _TURTLE_HEADER))
+            self.store.optimize()
+        except BaseException as error:
+            traceback.clear_frames(error.__traceback__)  # they hold the store open
+            self._reopen(folder)
+            raise
+        rollback.commit(folder)
+
+    def _reopen(self, folder: Path) -> None:
+        """Close the store, undo the load cut short in it and open it again."""
+        self.graph.close()
+        self.graph = None
+        gc.collect()
+        rollback.recover(folder)
+        self.graph = _open_oxigraph(folder)
 
     def changed(self) -> None:
         """Note that the store changed: cached views are rebuilt on next use."""
@@ -255,6 +337,12 @@ def oxigraph_graph() -> rdflib.Graph:
     return rdflib.Graph(store="Oxigraph", identifier=DATASET_DEFAULT_GRAPH_ID)
 
 
+def _open_oxigraph(path: Path) -> rdflib.Graph:
+    graph = oxigraph_graph()
+    graph.open(str(path))
+    return graph
+
+
 _SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*)://")
 
 
@@ -283,10 +371,9 @@ def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
     path.mkdir(parents=True, exist_ok=True)
     deadline = time.monotonic() + wait
     while True:
-        graph = oxigraph_graph()
         try:
-            graph.open(str(path))
-            return KnowledgeBase(graph, str(path), "oxigraph")
+            rollback.recover(path)
+            return KnowledgeBase(_open_oxigraph(path), str(path), "oxigraph")
         except OSError as error:
             if "lock" not in str(error).lower():
                 raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
