@@ -36,6 +36,7 @@ __all__ = [
     "source_lines",
     "provenance_line",
     "network_from_rows",
+    "network_from_triples",
 ]
 
 BASE = f"BASE <{FOONID}>\n"
@@ -201,6 +202,78 @@ def network_from_rows(units, occurrences, nodes, states, ingredients, sources) -
         outputs = tuple(ref for _, ref in sorted(refs.get((unit, "out"), ()), key=_first))
         network.add(FunctionalUnit(inputs, motion, outputs, frozenset(unit_sources.get(unit, ()))))
     return network
+
+
+_RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
+_LABEL = str(RDFS.label)
+_MANY = {str(FOON[name]) for name in ("hasInput", "hasOutput", "state", "ingredient", "position")} | {
+    str(PROV.wasDerivedFrom), _RDF_TYPE}
+
+
+def _boolean(value: str | None) -> bool | None:
+    return None if value is None else value in ("true", "1")
+
+
+def _integer(value: str | None) -> int | None:
+    return None if value is None else int(value)
+
+
+def network_from_triples(triples: Iterable[tuple[str, str, str]]) -> FoonNetwork:
+    """Rebuild the network from every triple of the store, ``(subject, predicate, object)`` values, in one pass.
+
+    The same network as :func:`network_from_rows` over the ``read_*``
+    queries, without a query: each predicate's pairs are gathered, then
+    joined in Python.
+    """
+    one: dict[str, dict[str, str]] = defaultdict(dict)
+    many: dict[str, list[tuple[str, str]]] = defaultdict(list)
+    for subject, predicate, value in triples:
+        if predicate in _MANY:
+            many[predicate].append((subject, value))
+        else:
+            one[predicate][subject] = value
+    f = {name: one[str(FOON[name])] for name in (
+        "sequence", "motion", "motionType", "labelId", "startTime", "endTime", "composite", "executor",
+        "successRate", "intervals", "object", "motionIdentifier", "goal", "goalField", "objectType",
+        "stateType", "relatedObject")}
+    label, label_id = one[_LABEL], f["labelId"]
+    positions: dict[str, list[int]] = defaultdict(list)  # an occurrence of a node twice in a unit has two
+    for subject, position in many[str(FOON.position)]:
+        positions[subject].append(int(position))
+    classes: dict[str, set[str]] = defaultdict(set)
+    for subject, cls in many[_RDF_TYPE]:
+        classes[cls].add(subject)
+    unit_set = classes[str(FOON.FunctionalUnit)]
+    units = []
+    for unit in unit_set:
+        motion = f["motion"][unit]
+        kind = f["motionType"][motion]
+        rate = f["successRate"].get(motion)
+        units.append((unit, int(f["sequence"][unit]), label[kind], _integer(label_id.get(kind)),
+                      f["startTime"].get(motion), f["endTime"].get(motion), _boolean(f["composite"].get(motion)),
+                      f["executor"].get(motion), None if rate is None else float(rate), f["intervals"].get(motion)))
+    occurrences = [
+        (unit, side, f["object"][occurrence], position,
+         _integer(f["motionIdentifier"].get(occurrence)), _boolean(f["goal"].get(occurrence)),
+         f["goalField"].get(occurrence))
+        for side, link in (("in", "hasInput"), ("out", "hasOutput"))
+        for unit, occurrence in many[str(FOON[link])]
+        for position in positions[occurrence]
+    ]
+    nodes = [(node, label[f["objectType"][node]], _integer(label_id.get(f["objectType"][node])))
+             for node in classes[str(FOON.ObjectNode)]]
+    node_of = {state: node for node, state in many[str(FOON.state)]}
+    states = []
+    for state, node in node_of.items():
+        kind = f["stateType"][state]
+        related = f["relatedObject"].get(state)
+        states.append((node, positions[state][0], label[kind], _integer(label_id.get(kind)),
+                       None if related is None else label.get(related)))
+    ingredients = [(node_of[state], positions[state][0], label[item])
+                   for state, item in many[str(FOON.ingredient)] if state in node_of and item in label]
+    sources = [(unit, label[source]) for unit, source in many[str(PROV.wasDerivedFrom)]
+               if unit in unit_set and source in label]
+    return network_from_rows(units, occurrences, nodes, states, ingredients, sources)
 
 
 def _first(pair: tuple) -> object:

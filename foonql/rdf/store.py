@@ -272,15 +272,23 @@ class KnowledgeBase:
     # ------------------------------------------------------------ views
 
     def network(self) -> FoonNetwork:
-        """The network held in the store, read once per change (six SELECTs)."""
-        if self._network is None or self._network_generation != self.generation:
-            from foonql.rdf.convert import network_from_rows
+        """The network held in the store, read once per change.
 
-            rows = {
-                name: self.named_select(f"read_{name}")
-                for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
-            }
-            self._network = network_from_rows(**rows)
+        From an Oxigraph store in one pass over its triples; from a remote
+        endpoint by six SELECTs.
+        """
+        if self._network is None or self._network_generation != self.generation:
+            from foonql.rdf.convert import network_from_rows, network_from_triples
+
+            if self.kind == "remote":
+                self._network = network_from_rows(**{
+                    name: self.named_select(f"read_{name}")
+                    for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
+                })
+            else:
+                self._network = network_from_triples(
+                    (quad.subject.value, quad.predicate.value, quad.object.value)
+                    for quad in self.store.quads_for_pattern(None, None, None, ox.DefaultGraph()))
             self._network_generation = self.generation
         return self._network
 

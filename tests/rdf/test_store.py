@@ -71,3 +71,20 @@ def test_foon111_violates_no_shape_and_warns_of_its_unit_without_outputs(foon111
     results = validate_kb(foon111_kb)
     assert [r.severity for r in results] == ["Warning"]
     assert results[0].message == "a functional unit without outputs produces nothing"
+
+
+def _units(network) -> list[tuple]:
+    return [(unit.inputs, unit.motion, unit.outputs, unit.sources) for unit in network]
+
+
+def test_the_network_read_in_one_pass_is_the_one_the_queries_read(foon111_kb, recipes_dir):
+    from foonql.rdf.convert import network_from_rows
+
+    for kb in (foon111_kb, open_kb()):
+        if kb is not foon111_kb:
+            load(kb, [recipes_dir], show_progress=False)
+        kb.changed()
+        queried = network_from_rows(**{name: kb.named_select(f"read_{name}") for name in (
+            "units", "occurrences", "nodes", "states", "ingredients", "sources")})
+        assert _units(kb.network()) == _units(queried)
+        assert kb.network() is kb.network()  # read once per change
