@@ -30,7 +30,7 @@ from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
 from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, rdf_text, read_rdf
 from foonql.rdf.iris import content_digest, source_iri
-from foonql.rdf.merge import SourceInfo, merge_units, source_names
+from foonql.rdf.merge import SourceInfo, merge_stream, source_namer
 
 __all__ = [
     "DATASET_NAMES",
@@ -116,31 +116,45 @@ def read_subgraphs(paths: Iterable[str | os.PathLike], *, show_progress: bool | 
     return [read_subgraph(path) for path in progress(files, len(files), "reading", enabled=show_progress)]
 
 
+LOAD_CHUNK = 20_000
+"""Units merged per chunk of a load: one existence query each, one chunk in memory at a time."""
+
+
 def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress: bool | None = None) -> MergeReport:
     """Merge FOON files (text, JSON) and RDF exports (.ttl, .nt, .jsonld) into ``kb``, all or nothing.
 
-    Every file is read before the store is touched, so a broken file leaves
-    the knowledge base exactly as it was.
+    The files are read one by one while the store takes their triples, in
+    chunks of about :data:`LOAD_CHUNK` units, so a load holds one chunk in
+    memory, not the whole network; a broken file raises its
+    :class:`~foonql.errors.FoonFormatError` and leaves the knowledge base
+    exactly as it was.
     """
     paths = [dataset_dir(name) if (name := _dataset_named(path)) else Path(path) for path in paths]
     rdf_files = [path for path in paths if path.is_file() and rdf_format_of(path)]
     foon_paths = [path for path in paths if path not in rdf_files]
-    batch = FoonNetwork()
-    sources: dict[str, SourceInfo] = {}
     files = list(iter_foon_files(foon_paths)) if foon_paths else []
-    subgraphs = read_subgraphs(files, show_progress=show_progress)
-    digests = [content_digest(path.read_bytes()) for path in files]
-    names = source_names(kb, [(subgraph.name, digest) for subgraph, digest in zip(subgraphs, digests)])
-    for subgraph, digest, name in zip(subgraphs, digests, names):
-        named = frozenset({name})
-        batch.add_all(unit if unit.sources == named else unit.with_sources(named) for unit in subgraph.units)
-        sources[name] = SourceInfo(subgraph.videos, len(subgraph.units), digest,
-                                   str(source_iri(subgraph.name, digest)))
-    for path in rdf_files:
-        network, rdf_sources = read_rdf(path)
-        batch.add_all(network)
-        sources.update(rdf_sources)
-    return merge_units(kb, batch, sources)
+    name_of = source_namer(kb)
+
+    def chunks():
+        batch, sources = FoonNetwork(), {}
+        for path in progress(files, len(files), "loading", enabled=show_progress):
+            digest = content_digest(path.read_bytes())
+            subgraph = read_subgraph(path)
+            name = name_of(subgraph.name, digest)
+            named = frozenset({name})
+            batch.add_all(unit if unit.sources == named else unit.with_sources(named) for unit in subgraph.units)
+            sources[name] = SourceInfo(subgraph.videos, len(subgraph.units), digest,
+                                       str(source_iri(subgraph.name, digest)))
+            if len(batch) >= LOAD_CHUNK:
+                yield batch, sources
+                batch, sources = FoonNetwork(), {}
+        for path in rdf_files:
+            network, rdf_sources = read_rdf(path)
+            batch.add_all(network)
+            sources.update(rdf_sources)
+        yield batch, sources
+
+    return merge_stream(kb, chunks())
 
 
 def default_kb() -> KnowledgeBase:

@@ -24,7 +24,7 @@ Learning", IROS 2016, Algorithm 1.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 from foonql.errors import MergeError, StoreError
@@ -40,7 +40,7 @@ from foonql.rdf.iris import (
 )
 from foonql.rdf.store import KnowledgeBase
 
-__all__ = ["MergeReport", "SourceInfo", "merge_subgraphs", "merge_units", "source_names"]
+__all__ = ["MergeReport", "SourceInfo", "merge_stream", "merge_subgraphs", "merge_units", "source_namer"]
 
 _EXISTING = """SELECT ?iri WHERE {{ VALUES ?iri {{ {values} }} ?iri a ?class }}"""
 _EXISTING_BATCH = 4096
@@ -109,27 +109,6 @@ def _labels(network: FoonNetwork) -> dict[str, dict[str, int | None]]:
     return labels
 
 
-def _numbered(labels: dict[str, int | None], new: list[str], used: set[int]) -> dict[str, int]:
-    """Index numbers for the ``new`` labels: their own where no other label has it, else fresh ones.
-
-    ``used`` holds the numbers of the labels already stored; fresh numbers
-    count up from the largest number in use, so they clash with none.
-    """
-    taken = set(used)
-    numbers: dict[str, int] = {}
-    for label in new:
-        number = labels[label]
-        if number is not None and number not in taken:
-            numbers[label] = number
-            taken.add(number)
-    fresh = max(taken, default=0) + 1
-    for label in new:
-        if label not in numbers:
-            numbers[label] = fresh
-            fresh += 1
-    return numbers
-
-
 def _used_numbers(kb: KnowledgeBase) -> dict[str, set[int]]:
     """The index numbers the store's object, state and motion types already hold."""
     used: dict[str, set[int]] = {kind: set() for kind in _KINDS}
@@ -148,28 +127,29 @@ def _existing(kb: KnowledgeBase, iris: Iterable[str]) -> set[str]:
     return found
 
 
-def source_names(kb: KnowledgeBase, files: Iterable[tuple[str, str]]) -> list[str]:
-    """The name each file ``(relative path, content digest)`` goes by in ``kb``.
+def source_namer(kb: KnowledgeBase) -> Callable[[str, str], str]:
+    """A function giving the name each file ``(relative path, content digest)`` goes by in ``kb``.
 
     A file the store already holds keeps its stored name; otherwise its name
     is its path, followed by the start of its digest when another source
-    (stored, or earlier in ``files``) already has that name.
+    (stored, or named earlier by the same function) already has that name.
     """
     try:
         stored = dict(kb.named_select("read_source_names"))
     except StoreError as error:
         raise MergeError(f"merge aborted, nothing changed: {error}") from error
     taken = set(stored.values())
-    names = []
-    for path, digest in files:
+
+    def name_of(path: str, digest: str) -> str:
         iri = str(source_iri(path, digest))
         name = stored.get(iri)
         if name is None:
             name = path if path not in taken else f"{path} [{digest[:8]}]"
             stored[iri] = name
             taken.add(name)
-        names.append(name)
-    return names
+        return name
+
+    return name_of
 
 
 def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeReport:
@@ -189,57 +169,104 @@ def merge_subgraphs(kb: KnowledgeBase, subgraphs: Iterable[Subgraph]) -> MergeRe
 
 
 def merge_units(kb: KnowledgeBase, batch: FoonNetwork, sources: Mapping[str, SourceInfo]) -> MergeReport:
-    """Merge the unique units of ``batch``, read from ``sources``, into ``kb`` in one update."""
-    units = {str(unit_iri(unit)): unit for unit in batch}
-    source_iris = {name: info.iri_for(name) for name, info in sources.items()}
-    for name in batch.sources() - source_iris.keys():
-        source_iris[name] = str(source_iri(name))
-    nodes = {str(node_iri(node)): node for node in batch.object_nodes(3).values()}
-    labels = _labels(batch)
-    type_iris = {
-        (kind, label): str(iri_of(label))
-        for kind, iri_of in (("object", object_type_iri), ("state", state_type_iri), ("motion", motion_type_iri))
-        for label in labels[kind]
-    }
-    try:
-        known = _existing(kb, [*units, *nodes, *type_iris.values(), *source_iris.values()])
-        used = _used_numbers(kb)
-        sequence = kb.unit_count()
-        triples_before = kb.triple_count()
-    except StoreError as error:
-        raise MergeError(f"merge aborted, nothing changed: {error}") from error
+    """Merge the unique units of ``batch``, read from ``sources``, into ``kb``, all or nothing."""
+    return merge_stream(kb, [(batch, sources)])
 
-    new_units = [iri for iri in units if iri not in known]
-    new_nodes = [node for iri, node in nodes.items() if iri not in known]
 
-    def statements() -> Iterator[str]:
+class _Merge:
+    """What a streaming merge knows between chunks: the IRIs written or found, label numbers, counts."""
+
+    def __init__(self, kb: KnowledgeBase):
+        self.kb = kb
+        self.seen: set[str] = set()  # unit, node, type and source IRIs in the store or written by this load
+        self.used = _used_numbers(kb)
+        self.pending: dict[str, dict[str, None]] = {kind: {} for kind in _KINDS}  # labels to number at the end
+        self.sequence = kb.unit_count()
+        self.units_read = self.units_added = self.units_known = self.nodes_added = 0
+        self.sources: set[str] = set()
+
+    def chunk(self, batch: FoonNetwork, sources: Mapping[str, SourceInfo]) -> Iterator[str]:
+        """The statements of one chunk: what the store and the chunks before it do not hold."""
+        units = {str(unit_iri(unit)): unit for unit in batch}
+        source_iris = {name: info.iri_for(name) for name, info in sources.items()}
+        for name in batch.sources() - source_iris.keys():
+            source_iris[name] = str(source_iri(name))
+        nodes = {str(node_iri(node)): node for node in batch.object_nodes(3).values()}
+        labels = _labels(batch)
+        type_iris = {(kind, label): str(_TYPE_IRIS[kind](label)) for kind in _KINDS for label in labels[kind]}
+        every = [*units, *nodes, *source_iris.values(), *type_iris.values()]
+        found = _existing(self.kb, [iri for iri in every if iri not in self.seen])  # held before this load
+        known = {iri for iri in every if iri in self.seen or iri in found}
+        self.seen.update(every[:len(every) - len(type_iris)])  # a type is seen once written
+        self.units_read += batch.units_read
+        self.sources.update(source_iris.values())
         for name, info in sources.items():
             if source_iris[name] not in known:
                 yield from source_lines(source_iris[name], name, info.videos, info.units_read, info.digest)
         for kind in _KINDS:
-            new = [label for label in labels[kind] if type_iris[(kind, label)] not in known]
-            for label, number in _numbered(labels[kind], new, used[kind]).items():
-                yield from type_lines(kind, label, number)
-        for node in new_nodes:
-            yield from node_lines(node)
-        added = 0
+            for label, number in labels[kind].items():
+                if type_iris[(kind, label)] in known:
+                    self.pending[kind].pop(label, None)
+                    self.seen.add(type_iris[(kind, label)])
+                elif number is not None and number not in self.used[kind]:
+                    self.used[kind].add(number)
+                    self.pending[kind].pop(label, None)
+                    self.seen.add(type_iris[(kind, label)])
+                    yield from type_lines(kind, label, number)
+                else:
+                    self.pending[kind].setdefault(label, None)
+        for iri, node in nodes.items():
+            if iri not in known:
+                self.nodes_added += 1
+                yield from node_lines(node)
         for iri, unit in units.items():
             if iri in known:
+                self.units_known += iri in found
                 yield from (provenance_line(iri, source_iris[name]) for name in sorted(unit.sources))
             else:
-                yield from unit_lines(unit, iri, sequence + added, source_iris)
-                added += 1
+                yield from unit_lines(unit, iri, self.sequence + self.units_added, source_iris)
+                self.units_added += 1
+
+    def end(self) -> Iterator[str]:
+        """The labels still without a number: fresh ones, above every number in use."""
+        for kind in _KINDS:
+            fresh = max(self.used[kind], default=0) + 1
+            for label in self.pending[kind]:
+                yield from type_lines(kind, label, fresh)
+                fresh += 1
+
+
+_TYPE_IRIS = {"object": object_type_iri, "state": state_type_iri, "motion": motion_type_iri}
+
+
+def merge_stream(kb: KnowledgeBase, chunks: Iterable[tuple[FoonNetwork, Mapping[str, SourceInfo]]]) -> MergeReport:
+    """Merge ``chunks`` of units, each with the sources it was read from, into ``kb``, all or nothing.
+
+    The chunks are made while the store reads the statements, so a load of
+    any size holds one chunk at a time (and the IRIs it has written). An
+    exception raised while making them (a broken file) aborts the load and
+    leaves the store as it was.
+    """
+    try:
+        merge = _Merge(kb)
+        triples_before = kb.triple_count()
+    except StoreError as error:
+        raise MergeError(f"merge aborted, nothing changed: {error}") from error
+
+    def statements() -> Iterator[str]:
+        for batch, sources in chunks:
+            yield from merge.chunk(batch, sources)
+        yield from merge.end()
 
     try:
         kb.add_statements(statements())
     except StoreError as error:
         raise MergeError(f"merge aborted, nothing changed: {error}") from error
-    added = len(new_units)
     return MergeReport(
-        units_read=batch.units_read,
-        units_added=added,
-        units_known=len(units) - added,
-        nodes_added=len(new_nodes),
+        units_read=merge.units_read,
+        units_added=merge.units_added,
+        units_known=merge.units_known,
+        nodes_added=merge.nodes_added,
         triples_added=kb.triple_count() - triples_before,
-        sources=len(sources),
+        sources=len(merge.sources),
     )

@@ -71,6 +71,7 @@ class _TextStream(io.RawIOBase):
     """A binary file reading the ``header`` then each of ``parts``, made as they are read."""
 
     def __init__(self, parts: Iterable[str], header: str = ""):
+        self.error: BaseException | None = None  # raised while making the parts, to raise again
         self._parts = iter(parts)
         self._pending = bytearray(header.encode("utf-8"))
 
@@ -79,7 +80,11 @@ class _TextStream(io.RawIOBase):
 
     def readinto(self, buffer) -> int:
         while len(self._pending) < len(buffer):
-            chunk = list(islice(self._parts, 256))
+            try:
+                chunk = list(islice(self._parts, 256))
+            except BaseException as error:
+                self.error = error
+                raise
             if not chunk:
                 break
             self._pending += ("\n".join(chunk) + "\n").encode("utf-8")
@@ -248,12 +253,15 @@ class KnowledgeBase:
     def _bulk_write(self, statements: Iterable[str]) -> None:
         folder = Path(self.location)
         rollback.begin(self.store, folder)
+        stream = _TextStream(statements, _TURTLE_HEADER)
         try:
-            self._native_write(self.store.bulk_load, _TextStream(statements, _TURTLE_HEADER))
+            self._native_write(self.store.bulk_load, stream)
             self.store.optimize()
         except BaseException as error:
             traceback.clear_frames(error.__traceback__)  # they hold the store open
             self._reopen(folder)
+            if stream.error is not None:
+                raise stream.error from None
             raise
         rollback.commit(folder)
 

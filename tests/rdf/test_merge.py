@@ -109,3 +109,13 @@ def test_first_annotation_wins_and_times_are_kept(foon111_kb, foon111_subgraphs)
             [(r.node, r.moving, r.goal, r.goal_field) for r in original.inputs]
         assert [(r.node, r.moving, r.goal, r.goal_field) for r in unit.outputs] == \
             [(r.node, r.moving, r.goal, r.goal_field) for r in original.outputs]
+
+
+def test_a_load_in_small_chunks_gives_the_triples_of_one_chunk(foon111_kb, foon111_dir, monkeypatch):
+    import foonql.kb
+
+    monkeypatch.setattr(foonql.kb, "LOAD_CHUNK", 300)
+    kb = open_kb()
+    report = load(kb, [foon111_dir], show_progress=False)
+    assert (report.units_added, report.units_known, report.nodes_added) == (2212, 0, 3877)
+    assert snapshot(kb) == snapshot(foon111_kb)
