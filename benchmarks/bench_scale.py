@@ -13,11 +13,12 @@
    Printed as median ratio with the lowest and highest round.
 
 2. ``--units N``: one row of the growth table for a generated network of N
-   units (``generate_network.py``), written as a FOON file, then in child
+   units (``generate_network.py``), written as FOON files of 1,000 units, then in child
    processes (their peak RSS from ``getrusage``): ``foonql load FILE --kb
    DIR``, the store's size, the first open, ``foonql stats``; MAKE (index
    build, p50/p99 of ``optimal`` over up to 200 goals) and centrality
-   (level 1 and 3 degree) in this process.
+   (level 1 and 3 degree) in this process (``--load-only`` stops after the
+   first open).
 
 Run ``python benchmarks/bench_scale.py [--repeat 5]`` or ``... --units 100000``.
 """
@@ -129,7 +130,11 @@ def _child(command: list[str]) -> tuple[float, float]:
     return time.perf_counter() - start, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 2 ** 20
 
 
-def bench_units(units: int, seed: int) -> None:
+_FILE_UNITS = 1000
+"""Units per generated file."""
+
+
+def bench_units(units: int, seed: int, load_only: bool = False) -> None:
     from generate_network import generate_network
 
     from foonql.algorithms import TaskTreeRetriever, build_index
@@ -140,8 +145,10 @@ def bench_units(units: int, seed: int) -> None:
     scratch = Path(tempfile.mkdtemp(prefix="foonql-scale-"))
     try:
         network, goals = generate_network(units, seed)
-        source = scratch / f"generated-{units}.txt"
-        write_foon(FoonNetwork(network), source)
+        source = scratch / "generated"
+        source.mkdir()
+        for start in range(0, len(network), _FILE_UNITS):  # a folder of files, as FOON-111 is
+            write_foon(FoonNetwork(network[start:start + _FILE_UNITS]), source / f"{start // _FILE_UNITS:05}.txt")
         del network
         folder = scratch / "kb"
         cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -149,11 +156,16 @@ def bench_units(units: int, seed: int) -> None:
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         load_cpu = after.ru_utime + after.ru_stime - cpu.ru_utime - cpu.ru_stime
         size = sum(path.stat().st_size for path in folder.rglob("*") if path.is_file()) / 2 ** 20
-        stats_wall, _ = _child(["stats", "--kb", str(folder)])
         start = time.perf_counter()
         with open_kb(folder, create=False) as kb:
             kb.unit_count()
             first_open = time.perf_counter() - start
+        print(f"{units:,} units: load --kb {load_wall:.1f} s wall, {load_cpu:.1f} s CPU, peak RSS {load_rss:.2f} GB;"
+              f" store {size:,.0f} MB; first open {first_open:.2f} s", flush=True)
+        if load_only:
+            return
+        stats_wall, _ = _child(["stats", "--kb", str(folder)])
+        with open_kb(folder, create=False) as kb:
             start = time.perf_counter()
             stored = kb.network()
             read_back = time.perf_counter() - start
@@ -177,9 +189,7 @@ def bench_units(units: int, seed: int) -> None:
                 start = time.perf_counter()
                 centrality(kb, "degree", level)
                 central[level] = time.perf_counter() - start
-        print(f"{units:,} units: load --kb {load_wall:.1f} s wall, {load_cpu:.1f} s CPU, peak RSS {load_rss:.2f} GB;"
-              f" store {size:,.0f} MB; first open {first_open:.2f} s; stats {stats_wall:.1f} s (child, with open);"
-              f" read back {read_back:.1f} s; MAKE index {build:.1f} s, optimal p50"
+        print(f"  stats {stats_wall:.1f} s (a child process, with its open); read back {read_back:.1f} s; MAKE index {build:.1f} s, optimal p50"
               f" {walls[len(walls) // 2]:.2f} ms p99 {walls[min(len(walls) - 1, int(0.99 * len(walls)))]:.2f} ms"
               f" max {walls[-1]:.1f} ms over {len(walls)} goals; centrality L1 {central[1]:.1f} s L3 {central[3]:.1f} s;"
               f" peak RSS of this process {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2 ** 20:.2f} GB")
@@ -192,9 +202,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--units", type=int)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--load-only", action="store_true", help="with --units: stop after load and stats")
     args = parser.parse_args(argv)
     if args.units:
-        bench_units(args.units, args.seed)
+        bench_units(args.units, args.seed, args.load_only)
     else:
         bench_foon111(args.repeat)
 

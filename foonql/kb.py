@@ -165,18 +165,19 @@ def default_kb() -> KnowledgeBase:
 
 
 def stats(kb: KnowledgeBase) -> dict[str, int]:
-    """Counts of the knowledge base, read from the store."""
-    network = kb.network()
+    """Counts of the knowledge base, by SPARQL counts in the store (no network read back)."""
+    units, nodes, object_labels, motion_types, edges = kb.named_select("stats")[0]
+    level2 = {(kind, frozenset((states or "").split())) for kind, states in kb.named_select("stats_level2")}
     files = kb.source_files()
     return {
         "units_read": sum(count or 0 for count, _ in files.values()),
-        "units": len(network),
-        "object_nodes_level1": len(network.object_nodes(1)),
-        "object_nodes_level2": len(network.object_nodes(2)),
-        "object_nodes_level3": len(network.object_nodes(3)),
-        "motion_nodes": len(network),
-        "motion_types": len(network.motion_types()),
-        "edges": network.edge_count(),
+        "units": units,
+        "object_nodes_level1": object_labels,
+        "object_nodes_level2": len(level2),
+        "object_nodes_level3": nodes,
+        "motion_nodes": units,
+        "motion_types": motion_types,
+        "edges": edges,
         "sources": len(files),
         "triples": kb.triple_count(),
     }

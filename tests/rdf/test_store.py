@@ -88,3 +88,14 @@ def test_the_network_read_in_one_pass_is_the_one_the_queries_read(foon111_kb, re
             "units", "occurrences", "nodes", "states", "ingredients", "sources")})
         assert _units(kb.network()) == _units(queried)
         assert kb.network() is kb.network()  # read once per change
+
+
+def test_stats_counted_in_the_store_are_those_of_the_network(foon111_kb, recipes_dir):
+    recipes = open_kb()
+    load(recipes, [recipes_dir], show_progress=False)
+    for kb in (foon111_kb, recipes):
+        network, counts = kb.network(), stats(kb)
+        assert counts["units"] == counts["motion_nodes"] == len(network)
+        assert [counts[f"object_nodes_level{level}"] for level in (1, 2, 3)] == [
+            len(network.object_nodes(level)) for level in (1, 2, 3)]
+        assert (counts["motion_types"], counts["edges"]) == (len(network.motion_types()), network.edge_count())
