@@ -11,6 +11,8 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
+import pyoxigraph as ox
+
 from foonql.choices import EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
 from foonql.errors import FoonValueError
@@ -100,7 +102,7 @@ def write_dataset_dump(name: str, path: str | os.PathLike | None = None) -> Path
     """
     kb = open_store()
     load(kb, [dataset_dir(name)], show_progress=False)
-    lines = sorted(kb.graph.serialize(format="ox-ntriples").splitlines())
+    lines = sorted(kb.store.dump(format=ox.RdfFormat.N_TRIPLES, from_graph=ox.DefaultGraph()).decode().splitlines())
     target = Path(path) if path else data_path(DATASETS) / f"{name}.nt.gz"
     target.write_bytes(gzip.compress(("\n".join(lines) + "\n").encode(), compresslevel=9, mtime=0))
     return target

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pyoxigraph as ox
+
 from foonql.choices import EXPORT_SUFFIXES
 from foonql.errors import FoonFormatError
 from foonql.model import FoonNetwork
 from foonql.rdf.merge import MergeReport, SourceInfo, merge_units
-from foonql.rdf.store import KnowledgeBase, oxigraph_graph
+from foonql.rdf.store import KnowledgeBase
 
 __all__ = ["RDF_FORMATS", "export_rdf", "rdf_text", "read_rdf", "import_rdf", "rdf_format_of"]
 
@@ -45,9 +47,9 @@ def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dic
     fmt = fmt or rdf_format_of(path)
     if fmt not in RDF_FORMATS:
         raise FoonFormatError(f"{path}: not an RDF file (expected .ttl, .nt or .jsonld)")
-    scratch = KnowledgeBase(oxigraph_graph(), f"scratch:{path}", "oxigraph")
+    scratch = KnowledgeBase(ox.Store(), f"scratch:{path}", "oxigraph")
     try:
-        scratch.graph.parse(str(path), format=RDF_FORMATS[fmt])
+        scratch.rdf_graph().parse(str(path), format=RDF_FORMATS[fmt])
     except (SyntaxError, ValueError, OSError) as error:
         raise FoonFormatError(f"{path}: {error}") from error
     scratch.changed()

@@ -1,6 +1,6 @@
 """The knowledge base: one interface over three RDF stores.
 
-- ``memory`` (the default): an Oxigraph store in memory, through oxrdflib;
+- ``memory`` (the default): an Oxigraph store in memory;
 - a folder: a persistent Oxigraph store on disk;
 - ``http://host:port``: a remote SPARQL 1.1 endpoint (``/query`` and ``/update``,
   as ``oxigraph serve`` offers them), spoken to by :mod:`foonql.rdf.remote` with
@@ -36,7 +36,7 @@ from foonql.rdf import rollback
 from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
-__all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
+__all__ = ["KnowledgeBase", "open_kb", "load_query"]
 
 _QUERIES = Path(str(files(__package__) / "queries"))
 
@@ -124,15 +124,19 @@ def _json_value(term: dict | None) -> str | int | float | bool | None:
 
 
 class KnowledgeBase:
-    """A FOON knowledge base: an Oxigraph store (``graph``), or a remote ``endpoint``.
+    """A FOON knowledge base: an Oxigraph ``store`` (pyoxigraph), or a remote ``endpoint``.
 
-    Use :func:`open_kb` to make one. ``location`` says where it lives;
-    ``read_only`` is True for one that refuses every update (a packaged dataset).
+    Use :func:`open_kb` to make one. ``location`` says where it lives
+    (``folder`` is set for a store on disk); ``read_only`` is True for one
+    that refuses every update (a packaged dataset). :meth:`rdf_graph` gives
+    an rdflib view for graph formats.
     """
 
-    def __init__(self, graph: rdflib.Graph | None, location: str, kind: str, *, read_only: bool = False,
-                 endpoint: SparqlEndpoint | None = None):
-        self.graph = graph
+    def __init__(self, store: ox.Store | None, location: str, kind: str, *, read_only: bool = False,
+                 endpoint: SparqlEndpoint | None = None, folder: Path | None = None):
+        self.store = store
+        self.folder = folder
+        self._view: rdflib.Graph | None = None
         self.endpoint = endpoint
         self.location = location
         self.kind = kind
@@ -140,9 +144,6 @@ class KnowledgeBase:
         self.generation = 0
         self._network: FoonNetwork | None = None
         self._network_generation = -1
-        for prefix, iri in PREFIXES.items():
-            if graph is not None:
-                graph.bind(prefix, iri)
 
     # ------------------------------------------------------------ SPARQL
 
@@ -151,7 +152,7 @@ class KnowledgeBase:
         if self.kind == "remote":
             return self._remote_query(_bind(_prefix_block() + sparql, bindings))
         try:
-            return self.graph.query(_bind(sparql, bindings), initNs=PREFIXES)
+            return self.rdf_graph().query(_bind(sparql, bindings), initNs=PREFIXES)
         except Exception as error:  # the stores raise their own exception types
             raise StoreError(f"query failed on {self.location}: {error}") from error
 
@@ -192,11 +193,6 @@ class KnowledgeBase:
         """Run the SELECT ``queries/<name>.rq``; rows of plain values."""
         return self.select(load_query(name), bindings)
 
-    @property
-    def store(self) -> ox.Store:
-        """The Oxigraph store itself (not for a remote endpoint)."""
-        return self.graph.store._inner
-
     def _check_writable(self) -> None:
         if self.read_only:
             raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
@@ -210,8 +206,8 @@ class KnowledgeBase:
             self.endpoint.update(text)
         else:
             try:
-                self.graph.update(text, initNs=PREFIXES)
-            except Exception as error:
+                self.store.update(text)
+            except (SyntaxError, ValueError, OSError) as error:
                 raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
@@ -238,7 +234,7 @@ class KnowledgeBase:
         if self.kind == "remote":
             self.endpoint.update(_prefix_block() + f"BASE <{FOONID}>\nINSERT DATA {{\n"
                                  + "\n".join(statements) + "\n}")
-        elif self.location == "memory":
+        elif self.folder is None:
             self._native_write(self.store.load, _TURTLE_HEADER + "\n".join(statements))
         else:
             self._bulk_write(statements)
@@ -251,7 +247,7 @@ class KnowledgeBase:
             raise StoreError(f"cannot write into {self.location}: {error}") from error
 
     def _bulk_write(self, statements: Iterable[str]) -> None:
-        folder = Path(self.location)
+        folder = self.folder
         rollback.begin(self.store, folder)
         stream = _TextStream(statements, _TURTLE_HEADER)
         try:
@@ -267,11 +263,10 @@ class KnowledgeBase:
 
     def _reopen(self, folder: Path) -> None:
         """Close the store, undo the load cut short in it and open it again."""
-        self.graph.close()
-        self.graph = None
+        self.close()
         gc.collect()
         rollback.recover(folder)
-        self.graph = _open_oxigraph(folder)
+        self.store = ox.Store(str(folder))
 
     def changed(self) -> None:
         """Note that the store changed: cached views are rebuilt on next use."""
@@ -320,9 +315,15 @@ class KnowledgeBase:
         return self.select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }")[0][0]
 
     def rdf_graph(self) -> rdflib.Graph:
-        """Every triple as an rdflib graph (for RDF formats): the store's own, or a remote one's copy."""
+        """Every triple as an rdflib graph (for RDF formats): a view of the store, or a remote one's copy."""
         if self.kind != "remote":
-            return self.graph
+            if self._view is None:
+                from oxrdflib import OxigraphStore  # imports rdflib's SPARQL machinery: only when asked
+
+                self._view = rdflib.Graph(store=OxigraphStore(store=self.store), identifier=DATASET_DEFAULT_GRAPH_ID)
+                for prefix, iri in PREFIXES.items():
+                    self._view.bind(prefix, iri)
+            return self._view
         result = self.query("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o }")
         graph = result.graph if result.graph is not None else rdflib.Graph()
         for prefix, iri in PREFIXES.items():
@@ -334,29 +335,14 @@ class KnowledgeBase:
         self.update("DELETE WHERE { ?s ?p ?o }")
 
     def close(self) -> None:
-        if self.graph is not None:
-            self.graph.close()
+        self._view = None
+        self.store = None
 
     def __enter__(self) -> KnowledgeBase:
         return self
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-
-def oxigraph_graph() -> rdflib.Graph:
-    """An rdflib graph over a new Oxigraph store, bound to its default graph.
-
-    Bound to the default graph, queries and updates go to Oxigraph's own SPARQL
-    engine instead of rdflib's much slower one.
-    """
-    return rdflib.Graph(store="Oxigraph", identifier=DATASET_DEFAULT_GRAPH_ID)
-
-
-def _open_oxigraph(path: Path) -> rdflib.Graph:
-    graph = oxigraph_graph()
-    graph.open(str(path))
-    return graph
 
 
 _SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*)://")
@@ -389,7 +375,7 @@ def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
     while True:
         try:
             rollback.recover(path)
-            return KnowledgeBase(_open_oxigraph(path), str(path), "oxigraph")
+            return KnowledgeBase(ox.Store(str(path)), str(path), "oxigraph", folder=path)
         except OSError as error:
             if "lock" not in str(error).lower():
                 raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
@@ -422,7 +408,7 @@ def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float 
     """
     text = "memory" if spec is None else str(spec)
     if text == "memory":
-        return KnowledgeBase(oxigraph_graph(), "memory", "oxigraph")
+        return KnowledgeBase(ox.Store(), "memory", "oxigraph")
     scheme = _SCHEME.match(text)
     if scheme and scheme[1].lower() in ("http", "https"):
         endpoint = SparqlEndpoint(text, timeout)
