@@ -46,3 +46,4 @@ def output_folder(text: str) -> Path:
                 raise argparse.ArgumentTypeError(f"{folder} is a file; name a folder to write into")
             break
     return path
+

@@ -21,9 +21,11 @@ import pybullet_data
 
 from foonql.errors import SimulationError
 
-__all__ = ["PandaArm", "Pose", "HOME_POSTURE"]
+__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "REACH_TOLERANCE"]
 
 HOME_POSTURE = (0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785)
+REACH_TOLERANCE = 0.03
+"""Metres by which inverse kinematics may miss a key pose before the pose counts as out of reach."""
 _ARM = tuple(range(7))
 _FINGERS = (9, 10)
 _GRASP_LINK = 11
@@ -46,6 +48,10 @@ class Pose:
     def inverse(self) -> Pose:
         pos, orn = pb.invertTransform(self.position, self.orientation)
         return Pose(tuple(pos), tuple(orn))
+
+
+HAND_DOWN = tuple(pb.getQuaternionFromEuler((math.pi, 0.0, 0.0)))
+"""The hand's orientation, in a level frame, for a grasp from above (fingers down)."""
 
 
 class PandaArm:
@@ -130,6 +136,29 @@ class PandaArm:
         miss = math.dist(self.hand_pose().position, target.position)
         self._restore(saved)
         return angles, miss
+
+    def reach(self, targets: Sequence[Pose], refinements: int = 3) -> tuple[float, int]:
+        """How well the arm reaches ``targets`` in turn, from the home posture: the worst miss (m) and where.
+
+        The first two targets (a grasp's approach and the grasp) are solved
+        as :meth:`solve_from_home` does, each next one warm-started from the previous solution (as the arm would
+        move through them) and refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
+        disturbed. Returns the largest distance between a target and the
+        grasp frame at its solution, and the index of that target.
+        """
+        saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
+        angles, worst, where = list(HOME_POSTURE), 0.0, 0
+        for index, target in enumerate(targets):
+            for _ in range(refinements if index > 1 else 6):  # the approach and the grasp: as solve_from_home
+                angles = self._ik(target, angles if index else HOME_POSTURE, 20 if index > 1 else 50)
+                self._set_joints(angles)
+                miss = math.dist(self.hand_pose().position, target.position)
+                if miss <= 0.003:
+                    break
+            if miss > worst:
+                worst, where = miss, index
+        self._restore(saved)
+        return worst, where
 
     def _ik(self, target: Pose, rest: Sequence[float], iterations: int) -> list[float]:
         angles = pb.calculateInverseKinematics(

@@ -18,8 +18,10 @@ from pathlib import Path
 from foonql.errors import SimulationError
 from foonql.model import FunctionalUnit
 from foonql.motion import MotionLibrary, default_library
+from foonql.sim.bodies import inner_radius
 from foonql.sim.executor import StepExecutor
 from foonql.sim.frames import FrameRecorder
+from foonql.sim.processes import process_skill
 from foonql.sim.report import SimulationRun, StepResult
 from foonql.sim.scene import KitchenScene
 from foonql.sim.shapes import ShapeSpec, ShapeTable, UnknownShapeWarning, load_shape_table
@@ -27,6 +29,8 @@ from foonql.sim.skills import place_offset, support_height
 from foonql.sim.staging import SceneTask, Staging, layout, stage
 
 __all__ = ["ProgressCallback", "simulate_task_sequence", "build_kitchen", "stage_units", "print_progress"]
+
+_OPEN_CONTAINERS = ("round_container", "box_container")
 
 ProgressCallback = Callable[[int, int, StepResult], None]
 """Called after each step with (step number from 1, number of steps, its result)."""
@@ -39,8 +43,8 @@ def print_progress(number: int, total: int, result: StepResult) -> None:
 
 
 def stage_units(units: Sequence[FunctionalUnit], library: MotionLibrary, shapes: ShapeTable) -> Staging:
-    """Resolve each unit's motion type in ``library`` and stage the sequence."""
-    skills = [library.resolve(unit.motion.motion_type) for unit in units]
+    """Resolve each unit's motion type in ``library`` (or as a process: ``boil`` -> ``heat``) and stage the sequence."""
+    skills = [library.resolve(unit.motion.motion_type) or process_skill(unit.motion.motion_type) for unit in units]
     reasons = [None if skill else library.missing_reason(unit.motion.motion_type)
                for unit, skill in zip(units, skills)]
     return stage(units, skills, reasons, shapes)
@@ -92,6 +96,8 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
         spots[p.name] = (x, y, bearing)
     held: dict[str, int] = {}
     for placement in staging.placements:
+        if placement.by_step:
+            continue
         spec = scene.shapes.lookup(placement.label)
         if placement.holder is None:
             x, y, bearing = spots[placement.name]
@@ -104,8 +110,9 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
             frame = scene.pose(holder.name).position
             dx, dy = place_offset(holder.spec, held.get(holder.name, 0))
             held[holder.name] = held.get(holder.name, 0) + 1
-            obj = scene.add_object(placement.label, (frame[0] + dx, frame[1] + dy),
-                                   frame[2] + support_height(holder.spec) + 0.002)
+            on_rim = holder.spec.kind in _OPEN_CONTAINERS and spec.footprint_radius > inner_radius(holder.spec)
+            rest = holder.spec.extent[2] if on_rim else support_height(holder.spec)  # a lid lies on the rim
+            obj = scene.add_object(placement.label, (frame[0] + dx, frame[1] + dy), frame[2] + rest + 0.002)
         if obj.name != placement.name:
             raise AssertionError(f"staged {placement.name!r} became {obj.name!r}")
     scene.settle(0.3)
@@ -117,7 +124,7 @@ def simulate_task_sequence(
     goal: str | None = None,
     seed: int = 0,
     frames_dir: str | Path | None = None,
-    frame_every: float = 0.25,
+    frame_every: float = 0.5,
     library: MotionLibrary | None = None,
     shapes: ShapeTable | None = None,
     positions: Mapping[str, tuple[float, float]] | None = None,
@@ -135,7 +142,8 @@ def simulate_task_sequence(
     seed : int
         Equal seeds give equal runs.
     frames_dir : path, optional
-        Write PNG frames from a fixed camera here, every ``frame_every`` simulated seconds.
+        Write PNG frames (640x480) from a fixed camera here, every ``frame_every`` simulated
+        seconds, and an animated GIF of each step (``step_01.gif``, ...).
     library : MotionLibrary, optional
         The motion models (default: the library under ``motions/``).
     shapes : ShapeTable, optional
@@ -176,13 +184,16 @@ def simulate_task_sequence(
             executor = StepExecutor(scene, library)
             results = []
             for number, staged in enumerate(staging.steps, 1):
-                results.append(executor.run(staged) if unbuilt is None else
+                following = staging.steps[number] if number < len(staging.steps) else None
+                results.append(executor.run(staged, following) if unbuilt is None else
                                StepResult.not_simulated(staged, unbuilt))
+                if recorder is not None:
+                    recorder.end_step(number)
                 if progress is not None:
                     progress(number, len(staging.steps), results[-1])
             sim_time = scene.sim_time
     notes = tuple(dict.fromkeys(str(w.message) for w in caught if issubclass(w.category, UnknownShapeWarning)))
     for note in notes:
         warnings.warn(note, UnknownShapeWarning, stacklevel=2)
-    frames = tuple(str(path) for path in recorder.written) if recorder is not None else ()
+    frames = tuple(str(path) for path in (*recorder.written, *recorder.animations)) if recorder is not None else ()
     return SimulationRun(goal, tuple(results), sim_time, time.perf_counter() - wall_start, seed, notes, frames)

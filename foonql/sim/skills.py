@@ -39,7 +39,7 @@ from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
-__all__ = ["SIDE_GRASP", "TOOL_ELEVATION", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
+__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
@@ -47,15 +47,32 @@ SIDE_GRASP = ("pour", "sprinkle")
 
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
-LIP_CLEARANCE = {"pour": 0.03, "sprinkle": -0.02}
+LIP_CLEARANCE = {"pour": 0.03, "sprinkle": 0.01}
+SPRINKLE_TILT = 1.9
+"""The shaker's tilt (rad, past horizontal) while it shakes: the demonstrations' 1.2 rad keeps an open shaker's grains in."""
 STIR_MARGIN = 0.012
 """Metres a stirring tool's tip keeps from the container's wall (at least where the model would come closer)."""
 STIR_POINTS = 9
 """How many samples of a stir's or mix's path below the rim are constrained to the container's opening."""
+STIR_LEAD_IN = 0.1
+"""Fraction of a stir's or mix's samples left free at its start, to go down from over the rim into the container."""
+CHOP_STROKE = 0.07
+"""Metres over its lowest sample within which a chop's knife is taken to be stroking."""
+BLADE_CLEARANCE = 0.002
+"""Height (m) of the knife's edge over the object's support at the bottom of a stroke."""
+CRACK_HEIGHT = 0.05
+"""Metres over a bowl's rim at which an egg is cracked (its bottom)."""
+LID_CLEARANCE = 0.005
+"""Metres over the rim (cover) or the table (uncover) at which a lid is let go."""
+SPREAD_TILT = math.radians(40)
+"""How far (rad) a spreading spoon is tipped, open tip down, over what it spreads on (it is carried tipped back)."""
+SPREAD_HEIGHT = 0.012
+"""Height (m) of a spreading spoon's tip over the top of what it spreads on."""
 SCOOP_DEPTH = 0.003
 """Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
 
-TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20)}
+TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20), "chop": 0.0,
+                  "spread": math.radians(-6)}
 """Elevation (rad) of a tool's handle over the horizontal at the start of each tool skill."""
 
 SCOOP_TILTS = (math.radians(12), math.radians(-6))
@@ -85,11 +102,15 @@ def support_height(spec: ShapeSpec) -> float:
     return spec.extent[2]
 
 
-def place_offset(spec: ShapeSpec, already_there: int) -> tuple[float, float]:
-    """Where in a target the next item goes: its centre, then around a ring of 40% its inner radius."""
+def place_offset(spec: ShapeSpec, already_there: int, side_by_side: bool = False) -> tuple[float, float]:
+    """Where in a target the next item goes: its centre, then around a ring of 40% its inner radius.
+
+    Items put on a flat target are stacked at its centre, unless ``side_by_side``
+    (the pieces of a cut object): then on a ring of 20% its footprint.
+    """
     if already_there == 0:
         return (0.0, 0.0)
-    ring = 0.4 * inner_radius(spec) if spec.is_container else 0.0
+    ring = 0.4 * inner_radius(spec) if spec.is_container else (0.2 * spec.footprint_radius if side_by_side else 0.0)
     angle = 2.0 * math.pi * (already_there - 1) / 5.0
     return (ring * math.cos(angle), ring * math.sin(angle))
 
@@ -115,12 +136,14 @@ def _key_point(skill: str, values: np.ndarray, t: int, moved: ShapeSpec) -> np.n
 
 
 def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, target_pose: Pose,
-                    already_there: int = 0, stack_top: float | None = None) -> dict[int, dict[str, float]]:
+                    already_there: int = 0, stack_top: float | None = None,
+                    side_by_side: bool = False) -> dict[int, dict[str, float]]:
     """The key-time constraints ``{t: {degree: value}}`` (1-based t) of one step.
 
     The degrees are ``"x"``, ``"y"``, ``"z"`` (positions in metres; pour and
-    sprinkle constrain x and y at one time and z at another) and, for scoop,
-    ``"theta"`` (the bowl's tilt, rad).
+    sprinkle constrain x and y at one time and z at another) and, for scoop
+    and sprinkle, ``"theta"`` (the bowl's tilt; the shaker's, held at
+    :data:`SPRINKLE_TILT` while it shakes, rad).
 
     Parameters
     ----------
@@ -138,22 +161,35 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
         Height (in the target's frame, like ``target_pose``) of the top of
         the items lying on the target; a pick-and-place puts the object down
         over them, not into them.
+    side_by_side : bool
+        Put the object beside those already on a flat target (pieces), not on them.
     """
     centre = np.array(target_pose.position, dtype=float)
     rim = centre[2] + target.extent[2]
     base = centre[2] + support_height(target)
     if skill == "scoop":
         return _scoop_constraints(first, moved, centre, base, rim)
+    if skill in ("cover", "uncover", "crack"):  # a lid onto the rim or the table spot given; an egg over the rim
+        lift = {"cover": rim + LID_CLEARANCE, "uncover": centre[2] + LID_CLEARANCE, "crack": rim + CRACK_HEIGHT}[skill]
+        return {len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(lift)}}
+    if skill == "spread":
+        return _spread_constraints(first, target, centre, centre[2] + target.extent[2] + SPREAD_HEIGHT,
+                                   TOOL_ELEVATION["spread"] - SPREAD_TILT)
+    if skill == "chop":
+        return _chop_constraints(first, target, centre, centre[2] + BLADE_CLEARANCE)
     goal = centre.copy()
     if skill in ("stir", "mix"):
         goal[2] = base + 0.025
         return _stir_constraints(first, target, goal, rim)
     if skill == "pick-and-place":
-        dx, dy = place_offset(target, already_there)
+        dx, dy = place_offset(target, already_there, side_by_side)
         goal += np.array([dx, dy, 0.0])
         goal[2] = base + 0.015 if stack_top is None or stack_top <= base else stack_top
     else:
         goal[2] = rim + LIP_CLEARANCE[skill]
+    if skill == "sprinkle":
+        first = first.copy()
+        first[:, 4] *= SPRINKLE_TILT / max(float(first[:, 4].max()), 1e-6)
     t = _key_time(skill, first)
     shifted = first[t, :3] + goal - _key_point(skill, first, t, moved)
     if skill not in ("pour", "sprinkle"):
@@ -163,6 +199,11 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     xy = first[at, :2] + goal[:2] - _key_point(skill, first, at, moved)[:2]
     constraints = {at + 1: dict(zip(_DEGREES[:2], xy.tolist()))}
     constraints.setdefault(t + 1, {})["z"] = float(shifted[2])
+    if skill == "sprinkle":  # the shaker held tilted, its lip over the target's centre all the while
+        held = np.flatnonzero(first[:, 4] >= 0.9 * SPRINKLE_TILT)
+        for k in (int(held[0]), int(held[-1])):
+            xy = first[k, :2] + goal[:2] - _key_point(skill, first, k, moved)[:2]
+            constraints.setdefault(k + 1, {}).update(theta=SPRINKLE_TILT, x=float(xy[0]), y=float(xy[1]))
     return constraints
 
 
@@ -174,17 +215,75 @@ def _stir_constraints(first: np.ndarray, target: ShapeSpec, goal: np.ndarray,
     are then below the rim keep their heights about it, and their horizontal
     offsets from it are scaled down (never up) to lie within the container's
     inner radius less :data:`STIR_MARGIN`; :data:`STIR_POINTS` of them, evenly
-    spaced, are constrained.
+    spaced, are constrained, none in the first :data:`STIR_LEAD_IN` of the
+    motion (the demonstrations start 2 cm over their dwell, the tool 12 cm
+    over the rim: constraining the start would make the tool jump down).
     """
     dwell = first[:, 2] <= first[:, 2].min() + 0.01
     centroid = first[dwell, :3].mean(axis=0)
     inside = np.flatnonzero(first[:, 2] - centroid[2] <= rim - goal[2])
+    inside = inside[inside >= len(first) * STIR_LEAD_IN]
     offsets = first[inside, :3] - centroid
     spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
     scale = min(1.0, max(0.0, inner_radius(target) - STIR_MARGIN) / spread) if spread > 0 else 1.0
     picked = np.linspace(0, len(inside) - 1, STIR_POINTS).round().astype(int)
     return {int(inside[k]) + 1: dict(zip(_DEGREES, (goal + offsets[k] * (scale, scale, 1.0)).tolist()))
             for k in picked}
+
+
+def stroke_start(values: np.ndarray) -> int:
+    """The first sample of a chop's strokes: where the knife first comes within a stroke's height of its lowest."""
+    low = values[:, 2].min()
+    return int(np.argmax(values[:, 2] <= low + CHOP_STROKE))
+
+
+def _chop_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
+                      bottom: float) -> dict[int, dict[str, float]]:
+    """A cut's key constraints: each stroke's lowest sample through the object down to ``bottom``.
+
+    The strokes' lowest samples (local minima after :func:`stroke_start`)
+    keep their horizontal offsets from their centroid, scaled down to 60%
+    of the object's half width, about the object's ``centre``; their height
+    is ``bottom`` (a knife's frame is at the middle of its edge: just over
+    the object's support).
+    """
+    z = first[:, 2]
+    begin = stroke_start(first)
+    lows = [k for k in range(max(begin, 1), len(first) - 1) if z[k] <= z[k - 1] and z[k] < z[k + 1]
+            and z[k] <= z.min() + CHOP_STROKE / 2]
+    if not lows:
+        lows = [int(np.argmin(z))]
+    offsets = first[lows, :2] - first[lows, :2].mean(axis=0)
+    spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
+    half = 0.3 * min(target.extent[0], target.extent[1])
+    scale = min(1.0, half / spread) if spread > 0 else 1.0
+    return {k + 1: {"x": float(centre[0] + dx * scale), "y": float(centre[1] + dy * scale), "z": float(bottom)}
+            for k, (dx, dy) in zip(lows, offsets)}
+
+
+def _spread_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
+                        height: float, theta: float) -> dict[int, dict[str, float]]:
+    """A spread's key constraints: its low strokes drawn over the target's top at ``height``, tipped to ``theta``.
+
+    The samples within 1 cm of the first trajectory's lowest (after the
+    free lead-in) keep their horizontal offsets from their centroid, scaled
+    down to 40% of the target's half width, about its centre;
+    :data:`STIR_POINTS` of them are constrained, the tool's task-frame
+    theta at ``theta`` (its bowl tipped over the target so its load slides
+    out).
+    """
+    low = np.flatnonzero(first[:, 2] <= first[:, 2].min() + 0.01)
+    low = low[low >= len(first) * STIR_LEAD_IN]
+    if not len(low):
+        low = np.array([int(np.argmin(first[:, 2]))])
+    offsets = first[low, :2] - first[low, :2].mean(axis=0)
+    spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
+    half = 0.2 * min(target.extent[0], target.extent[1])
+    scale = min(1.0, half / spread) if spread > 0 else 1.0
+    picked = np.linspace(0, len(low) - 1, min(STIR_POINTS, len(low))).round().astype(int)
+    return {int(low[k]) + 1: {"x": float(centre[0] + offsets[k, 0] * scale),
+                              "y": float(centre[1] + offsets[k, 1] * scale), "z": float(height),
+                              "theta": float(theta)} for k in picked}
 
 
 def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, centre: np.ndarray, base: float,
