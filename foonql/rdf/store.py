@@ -1,6 +1,6 @@
 """The knowledge base: one interface over three RDF stores.
 
-- ``memory`` (the default): an Oxigraph store in memory, through oxrdflib;
+- ``memory`` (the default): an Oxigraph store in memory;
 - a folder: a persistent Oxigraph store on disk;
 - ``http://host:port``: a remote SPARQL 1.1 endpoint (``/query`` and ``/update``,
   as ``oxigraph serve`` offers them), spoken to by :mod:`foonql.rdf.remote` with
@@ -13,11 +13,14 @@ cached and dropped whenever the store changes.
 
 from __future__ import annotations
 
+import gc
 import io
 import os
 import re
 import time
-from collections.abc import Mapping
+import traceback
+from collections.abc import Iterable, Mapping
+from itertools import islice
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
@@ -29,10 +32,11 @@ from rdflib.query import Result
 
 from foonql.errors import StoreError
 from foonql.model import FoonNetwork
-from foonql.rdf.namespace import PREFIXES
+from foonql.rdf import rollback
+from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
-__all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
+__all__ = ["KnowledgeBase", "open_kb", "load_query"]
 
 _QUERIES = Path(str(files(__package__) / "queries"))
 
@@ -58,6 +62,36 @@ def _plain(term: ox.NamedNode | ox.BlankNode | ox.Literal | None) -> str | int |
         if datatype == f"{_XSD}boolean":
             return term.value in ("true", "1")
     return term.value
+
+
+_TURTLE_HEADER = f"BASE <{FOONID}>\n" + "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
+
+
+class _TextStream(io.RawIOBase):
+    """A binary file reading the ``header`` then each of ``parts``, made as they are read."""
+
+    def __init__(self, parts: Iterable[str], header: str = ""):
+        self.error: BaseException | None = None  # raised while making the parts, to raise again
+        self._parts = iter(parts)
+        self._pending = bytearray(header.encode("utf-8"))
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        while len(self._pending) < len(buffer):
+            try:
+                chunk = list(islice(self._parts, 256))
+            except BaseException as error:
+                self.error = error
+                raise
+            if not chunk:
+                break
+            self._pending += ("\n".join(chunk) + "\n").encode("utf-8")
+        count = min(len(buffer), len(self._pending))
+        buffer[:count] = self._pending[:count]
+        del self._pending[:count]
+        return count
 
 
 def _bind(sparql: str, bindings: Mapping[str, rdflib.term.Node] | None) -> str:
@@ -90,15 +124,19 @@ def _json_value(term: dict | None) -> str | int | float | bool | None:
 
 
 class KnowledgeBase:
-    """A FOON knowledge base: an Oxigraph store (``graph``), or a remote ``endpoint``.
+    """A FOON knowledge base: an Oxigraph ``store`` (pyoxigraph), or a remote ``endpoint``.
 
-    Use :func:`open_kb` to make one. ``location`` says where it lives;
-    ``read_only`` is True for one that refuses every update (a packaged dataset).
+    Use :func:`open_kb` to make one. ``location`` says where it lives
+    (``folder`` is set for a store on disk); ``read_only`` is True for one
+    that refuses every update (a packaged dataset). :meth:`rdf_graph` gives
+    an rdflib view for graph formats.
     """
 
-    def __init__(self, graph: rdflib.Graph | None, location: str, kind: str, *, read_only: bool = False,
-                 endpoint: SparqlEndpoint | None = None):
-        self.graph = graph
+    def __init__(self, store: ox.Store | None, location: str, kind: str, *, read_only: bool = False,
+                 endpoint: SparqlEndpoint | None = None, folder: Path | None = None):
+        self.store = store
+        self.folder = folder
+        self._view: rdflib.Graph | None = None
         self.endpoint = endpoint
         self.location = location
         self.kind = kind
@@ -106,9 +144,6 @@ class KnowledgeBase:
         self.generation = 0
         self._network: FoonNetwork | None = None
         self._network_generation = -1
-        for prefix, iri in PREFIXES.items():
-            if graph is not None:
-                graph.bind(prefix, iri)
 
     # ------------------------------------------------------------ SPARQL
 
@@ -117,7 +152,7 @@ class KnowledgeBase:
         if self.kind == "remote":
             return self._remote_query(_bind(_prefix_block() + sparql, bindings))
         try:
-            return self.graph.query(_bind(sparql, bindings), initNs=PREFIXES)
+            return self.rdf_graph().query(_bind(sparql, bindings), initNs=PREFIXES)
         except Exception as error:  # the stores raise their own exception types
             raise StoreError(f"query failed on {self.location}: {error}") from error
 
@@ -149,7 +184,7 @@ class KnowledgeBase:
                     for row in results.get("results", {}).get("bindings", [])]
         prefixes = {prefix: str(iri) for prefix, iri in PREFIXES.items()}
         try:
-            solutions = self.graph.store._inner.query(_bind(sparql, bindings), prefixes=prefixes)
+            solutions = self.store.query(_bind(sparql, bindings), prefixes=prefixes)
             return [tuple(_plain(term) for term in solution) for solution in solutions]
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"query failed on {self.location}: {error}") from error
@@ -158,18 +193,21 @@ class KnowledgeBase:
         """Run the SELECT ``queries/<name>.rq``; rows of plain values."""
         return self.select(load_query(name), bindings)
 
-    def update(self, sparql: str) -> None:
-        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+    def _check_writable(self) -> None:
         if self.read_only:
             raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
                              f"(foonql load {self.location} --kb DIR)")
+
+    def update(self, sparql: str) -> None:
+        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+        self._check_writable()
         text = _prefix_block() + sparql
         if self.kind == "remote":
             self.endpoint.update(text)
         else:
             try:
-                self.graph.update(text, initNs=PREFIXES)
-            except Exception as error:
+                self.store.update(text)
+            except (SyntaxError, ValueError, OSError) as error:
                 raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
@@ -178,10 +216,57 @@ class KnowledgeBase:
         if self.kind == "remote":
             raise StoreError(f"cannot bulk-load into the remote endpoint {self.location}")
         try:
-            self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
+            self.store.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
         self.changed()
+
+    def add_statements(self, statements: Iterable[str]) -> None:
+        """Add Turtle ``statements`` (``s p o ; p o .``, IRIs relative to ``foonid:``) all or nothing.
+
+        In memory they are one transaction; on disk they stream into
+        Oxigraph's bulk loader in bounded memory, guarded by a checkpoint
+        (:mod:`foonql.rdf.rollback`), and the store is compacted at the end so
+        the next open costs what a compacted store's costs; a remote endpoint
+        gets one ``INSERT DATA``.
+        """
+        self._check_writable()
+        if self.kind == "remote":
+            self.endpoint.update(_prefix_block() + f"BASE <{FOONID}>\nINSERT DATA {{\n"
+                                 + "\n".join(statements) + "\n}")
+        elif self.folder is None:
+            self._native_write(self.store.load, _TURTLE_HEADER + "\n".join(statements))
+        else:
+            self._bulk_write(statements)
+        self.changed()
+
+    def _native_write(self, write, data) -> None:
+        try:
+            write(data, format=ox.RdfFormat.TURTLE, to_graph=ox.DefaultGraph())
+        except (SyntaxError, ValueError, OSError) as error:
+            raise StoreError(f"cannot write into {self.location}: {error}") from error
+
+    def _bulk_write(self, statements: Iterable[str]) -> None:
+        folder = self.folder
+        rollback.begin(self.store, folder)
+        stream = _TextStream(statements, _TURTLE_HEADER)
+        try:
+            self._native_write(self.store.bulk_load, stream)
+            self.store.optimize()
+        except BaseException as error:
+            traceback.clear_frames(error.__traceback__)  # they hold the store open
+            self._reopen(folder)
+            if stream.error is not None:
+                raise stream.error from None
+            raise
+        rollback.commit(folder)
+
+    def _reopen(self, folder: Path) -> None:
+        """Close the store, undo the load cut short in it and open it again."""
+        self.close()
+        gc.collect()
+        rollback.recover(folder)
+        self.store = ox.Store(str(folder))
 
     def changed(self) -> None:
         """Note that the store changed: cached views are rebuilt on next use."""
@@ -190,15 +275,23 @@ class KnowledgeBase:
     # ------------------------------------------------------------ views
 
     def network(self) -> FoonNetwork:
-        """The network held in the store, read once per change (six SELECTs)."""
-        if self._network is None or self._network_generation != self.generation:
-            from foonql.rdf.convert import network_from_rows
+        """The network held in the store, read once per change.
 
-            rows = {
-                name: self.named_select(f"read_{name}")
-                for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
-            }
-            self._network = network_from_rows(**rows)
+        From an Oxigraph store in one pass over its triples; from a remote
+        endpoint by six SELECTs.
+        """
+        if self._network is None or self._network_generation != self.generation:
+            from foonql.rdf.convert import network_from_rows, network_from_triples
+
+            if self.kind == "remote":
+                self._network = network_from_rows(**{
+                    name: self.named_select(f"read_{name}")
+                    for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
+                })
+            else:
+                self._network = network_from_triples(
+                    (quad.subject.value, quad.predicate.value, quad.object.value)
+                    for quad in self.store.quads_for_pattern(None, None, None, ox.DefaultGraph()))
             self._network_generation = self.generation
         return self._network
 
@@ -222,9 +315,15 @@ class KnowledgeBase:
         return self.select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }")[0][0]
 
     def rdf_graph(self) -> rdflib.Graph:
-        """Every triple as an rdflib graph (for RDF formats): the store's own, or a remote one's copy."""
+        """Every triple as an rdflib graph (for RDF formats): a view of the store, or a remote one's copy."""
         if self.kind != "remote":
-            return self.graph
+            if self._view is None:
+                from oxrdflib import OxigraphStore  # imports rdflib's SPARQL machinery: only when asked
+
+                self._view = rdflib.Graph(store=OxigraphStore(store=self.store), identifier=DATASET_DEFAULT_GRAPH_ID)
+                for prefix, iri in PREFIXES.items():
+                    self._view.bind(prefix, iri)
+            return self._view
         result = self.query("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o }")
         graph = result.graph if result.graph is not None else rdflib.Graph()
         for prefix, iri in PREFIXES.items():
@@ -236,23 +335,14 @@ class KnowledgeBase:
         self.update("DELETE WHERE { ?s ?p ?o }")
 
     def close(self) -> None:
-        if self.graph is not None:
-            self.graph.close()
+        self._view = None
+        self.store = None
 
     def __enter__(self) -> KnowledgeBase:
         return self
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-
-def oxigraph_graph() -> rdflib.Graph:
-    """An rdflib graph over a new Oxigraph store, bound to its default graph.
-
-    Bound to the default graph, queries and updates go to Oxigraph's own SPARQL
-    engine instead of rdflib's much slower one.
-    """
-    return rdflib.Graph(store="Oxigraph", identifier=DATASET_DEFAULT_GRAPH_ID)
 
 
 _SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*)://")
@@ -283,10 +373,9 @@ def _open_folder(path: Path, create: bool, wait: float) -> KnowledgeBase:
     path.mkdir(parents=True, exist_ok=True)
     deadline = time.monotonic() + wait
     while True:
-        graph = oxigraph_graph()
         try:
-            graph.open(str(path))
-            return KnowledgeBase(graph, str(path), "oxigraph")
+            rollback.recover(path)
+            return KnowledgeBase(ox.Store(str(path)), str(path), "oxigraph", folder=path)
         except OSError as error:
             if "lock" not in str(error).lower():
                 raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
@@ -319,7 +408,7 @@ def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float 
     """
     text = "memory" if spec is None else str(spec)
     if text == "memory":
-        return KnowledgeBase(oxigraph_graph(), "memory", "oxigraph")
+        return KnowledgeBase(ox.Store(), "memory", "oxigraph")
     scheme = _SCHEME.match(text)
     if scheme and scheme[1].lower() in ("http", "https"):
         endpoint = SparqlEndpoint(text, timeout)
