@@ -1,6 +1,6 @@
 """The knowledge base: one interface over three RDF stores.
 
-- ``memory`` (the default): an Oxigraph store in memory, through oxrdflib;
+- ``memory`` (the default): an Oxigraph store in memory;
 - a folder: a persistent Oxigraph store on disk;
 - ``http://host:port``: a remote SPARQL 1.1 endpoint (``/query`` and ``/update``,
   as ``oxigraph serve`` offers them), spoken to by :mod:`foonql.rdf.remote` with
@@ -13,28 +13,31 @@ cached and dropped whenever the store changes.
 
 from __future__ import annotations
 
+import gc
 import io
 import os
 import re
 import time
-from collections.abc import Iterator, Mapping
+import traceback
+from collections.abc import Iterable, Iterator, Mapping
 from contextlib import contextmanager
+from itertools import islice
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
 
 import pyoxigraph as ox
 import rdflib
-from oxrdflib import OxigraphStore
 from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 from rdflib.query import Result
 
 from foonql.errors import StoreError
 from foonql.model import FoonNetwork
-from foonql.rdf.namespace import PREFIXES
+from foonql.rdf import rollback
+from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
-__all__ = ["KnowledgeBase", "open_kb", "oxigraph_graph", "load_query"]
+__all__ = ["KnowledgeBase", "open_kb", "load_query"]
 
 _QUERIES = Path(str(files(__package__) / "queries"))
 
@@ -60,6 +63,36 @@ def _plain(term: ox.NamedNode | ox.BlankNode | ox.Literal | None) -> str | int |
         if datatype == f"{_XSD}boolean":
             return term.value in ("true", "1")
     return term.value
+
+
+_TURTLE_HEADER = f"BASE <{FOONID}>\n" + "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
+
+
+class _TextStream(io.RawIOBase):
+    """A binary file reading the ``header`` then each of ``parts``, made as they are read."""
+
+    def __init__(self, parts: Iterable[str], header: str = ""):
+        self.error: BaseException | None = None  # raised while making the parts, to raise again
+        self._parts = iter(parts)
+        self._pending = bytearray(header.encode("utf-8"))
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        while len(self._pending) < len(buffer):
+            try:
+                chunk = list(islice(self._parts, 256))
+            except BaseException as error:
+                self.error = error
+                raise
+            if not chunk:
+                break
+            self._pending += ("\n".join(chunk) + "\n").encode("utf-8")
+        count = min(len(buffer), len(self._pending))
+        buffer[:count] = self._pending[:count]
+        del self._pending[:count]
+        return count
 
 
 def _bind(sparql: str, bindings: Mapping[str, rdflib.term.Node] | None) -> str:
@@ -92,33 +125,36 @@ def _json_value(term: dict | None) -> str | int | float | bool | None:
 
 
 class KnowledgeBase:
-    """A FOON knowledge base: an Oxigraph store (``graph``), or a remote ``endpoint``.
+    """A FOON knowledge base: an Oxigraph ``store`` (pyoxigraph), or a remote ``endpoint``.
 
-    Use :func:`open_kb` to make one. ``location`` says where it lives;
-    ``read_only`` is True for one that refuses every update (a packaged dataset).
+    Use :func:`open_kb` to make one. ``location`` says where it lives
+    (``folder`` is set for a store on disk); ``read_only`` is True for one
+    that refuses every update (a packaged dataset). :meth:`rdf_graph` gives
+    an rdflib view for graph formats.
 
     A folder's store opened ``shared`` reads through a read-only handle, which
     takes no lock, and holds the store's lock only while it writes
     (:meth:`writing`): other processes read it meanwhile, and write it
-    between this one's writes.
+    between this one's writes; ``wait`` is how long a write waits for another
+    process's.
     """
 
-    def __init__(self, graph: rdflib.Graph | None, location: str, kind: str, *, read_only: bool = False,
-                 endpoint: SparqlEndpoint | None = None, shared: Path | None = None, wait: float = 0.0):
-        self.graph = graph
-        self.endpoint = endpoint
-        self._shared = shared
+    def __init__(self, store: ox.Store | None, location: str, kind: str, *, read_only: bool = False,
+                 endpoint: SparqlEndpoint | None = None, folder: Path | None = None, shared: bool = False,
+                 wait: float = 0.0):
+        self.store = store
+        self.folder = folder
+        self.shared = shared and folder is not None
         self._wait = wait
         self._writing = 0
+        self._view: rdflib.Graph | None = None
+        self.endpoint = endpoint
         self.location = location
         self.kind = kind
         self.read_only = read_only
         self.generation = 0
         self._network: FoonNetwork | None = None
         self._network_generation = -1
-        for prefix, iri in PREFIXES.items():
-            if graph is not None:
-                graph.bind(prefix, iri)
 
     # ------------------------------------------------------------ SPARQL
 
@@ -127,7 +163,7 @@ class KnowledgeBase:
         if self.kind == "remote":
             return self._remote_query(_bind(_prefix_block() + sparql, bindings))
         try:
-            return self.graph.query(_bind(sparql, bindings), initNs=PREFIXES)
+            return self.rdf_graph().query(_bind(sparql, bindings), initNs=PREFIXES)
         except Exception as error:  # the stores raise their own exception types
             raise StoreError(f"query failed on {self.location}: {error}") from error
 
@@ -159,7 +195,7 @@ class KnowledgeBase:
                     for row in results.get("results", {}).get("bindings", [])]
         prefixes = {prefix: str(iri) for prefix, iri in PREFIXES.items()}
         try:
-            solutions = self.graph.store._inner.query(_bind(sparql, bindings), prefixes=prefixes)
+            solutions = self.store.query(_bind(sparql, bindings), prefixes=prefixes)
             return [tuple(_plain(term) for term in solution) for solution in solutions]
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"query failed on {self.location}: {error}") from error
@@ -168,19 +204,22 @@ class KnowledgeBase:
         """Run the SELECT ``queries/<name>.rq``; rows of plain values."""
         return self.select(load_query(name), bindings)
 
-    def update(self, sparql: str) -> None:
-        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+    def _check_writable(self) -> None:
         if self.read_only:
             raise StoreError(f"{self.location} is read-only; load it into a store of your own to change it "
                              f"(foonql load {self.location} --kb DIR)")
+
+    def update(self, sparql: str) -> None:
+        """Run a SPARQL update as one request (one transaction on Oxigraph)."""
+        self._check_writable()
         text = _prefix_block() + sparql
         if self.kind == "remote":
             self.endpoint.update(text)
         else:
             with self.writing():
                 try:
-                    self.graph.update(text, initNs=PREFIXES)
-                except Exception as error:
+                    self.store.update(text)
+                except (SyntaxError, ValueError, OSError) as error:
                     raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
@@ -190,34 +229,88 @@ class KnowledgeBase:
             raise StoreError(f"cannot bulk-load into the remote endpoint {self.location}")
         with self.writing():
             try:
-                self.graph.store._inner.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
+                self.store.load(data, format=ox.RdfFormat.N_TRIPLES, to_graph=ox.DefaultGraph())
             except (SyntaxError, ValueError, OSError) as error:
                 raise StoreError(f"cannot load N-Triples into {self.location}: {error}") from error
         self.changed()
 
+    def add_statements(self, statements: Iterable[str]) -> None:
+        """Add Turtle ``statements`` (``s p o ; p o .``, IRIs relative to ``foonid:``) all or nothing.
+
+        In memory they are one transaction; on disk they stream into
+        Oxigraph's bulk loader in bounded memory, guarded by a checkpoint
+        (:mod:`foonql.rdf.rollback`), and the store is compacted at the end so
+        the next open costs what a compacted store's costs; a remote endpoint
+        gets one ``INSERT DATA``.
+        """
+        self._check_writable()
+        if self.kind == "remote":
+            self.endpoint.update(_prefix_block() + f"BASE <{FOONID}>\nINSERT DATA {{\n"
+                                 + "\n".join(statements) + "\n}")
+        elif self.folder is None:
+            self._native_write(self.store.load, _TURTLE_HEADER + "\n".join(statements))
+        else:
+            with self.writing():
+                self._bulk_write(statements)
+        self.changed()
+
     @contextmanager
     def writing(self) -> Iterator[None]:
-        """Hold a shared folder's store for writing for the block: reads and writes in it go to the
-        writable handle (a merge's check and its insert see one state); after it, a fresh read-only
-        handle, which sees what was written. Other stores: nothing to do. Waits as :func:`open_kb`'s
-        ``wait`` says for a store another process writes."""
-        if self._shared is None or self._writing:
+        """Hold a shared folder's store for writing for the block.
+
+        Reads and writes in the block go to the writable store (a merge's
+        checks and its inserts see one state, no other writer between them);
+        after it the lock is let go and a fresh read-only handle sees what was
+        written. Blocks nest; other stores have nothing to do. A store that
+        another process writes is waited for as long as :func:`open_kb`'s
+        ``wait`` says, then refused naming that process.
+        """
+        if not self.shared or self._writing:
             self._writing += 1
             try:
                 yield
             finally:
                 self._writing -= 1
             return
-        reader = self.graph
-        self.graph = _open_writer(self._shared, self._wait)
+        self._view = None
+        self.store = _open_writer(self.folder, self._wait)
         self._writing += 1
         try:
             yield
         finally:
             self._writing -= 1
-            self.graph.close()
-            reader.close()
-            self.graph = _open_reader(self._shared)
+            self._view = None
+            self.store = None
+            gc.collect()  # the writable store's last reference goes: its lock with it
+            self.store = ox.Store.read_only(str(self.folder))
+
+    def _native_write(self, write, data) -> None:
+        try:
+            write(data, format=ox.RdfFormat.TURTLE, to_graph=ox.DefaultGraph())
+        except (SyntaxError, ValueError, OSError) as error:
+            raise StoreError(f"cannot write into {self.location}: {error}") from error
+
+    def _bulk_write(self, statements: Iterable[str]) -> None:
+        folder = self.folder
+        rollback.begin(self.store, folder)
+        stream = _TextStream(statements, _TURTLE_HEADER)
+        try:
+            self._native_write(self.store.bulk_load, stream)
+            self.store.optimize()
+        except BaseException as error:
+            traceback.clear_frames(error.__traceback__)  # they hold the store open
+            self._reopen(folder)
+            if stream.error is not None:
+                raise stream.error from None
+            raise
+        rollback.commit(folder)
+
+    def _reopen(self, folder: Path) -> None:
+        """Close the store, undo the load cut short in it and open it again."""
+        self.close()
+        gc.collect()
+        rollback.recover(folder)
+        self.store = ox.Store(str(folder))
 
     def changed(self) -> None:
         """Note that the store changed: cached views are rebuilt on next use."""
@@ -226,15 +319,23 @@ class KnowledgeBase:
     # ------------------------------------------------------------ views
 
     def network(self) -> FoonNetwork:
-        """The network held in the store, read once per change (six SELECTs)."""
-        if self._network is None or self._network_generation != self.generation:
-            from foonql.rdf.convert import network_from_rows
+        """The network held in the store, read once per change.
 
-            rows = {
-                name: self.named_select(f"read_{name}")
-                for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
-            }
-            self._network = network_from_rows(**rows)
+        From an Oxigraph store in one pass over its triples; from a remote
+        endpoint by six SELECTs.
+        """
+        if self._network is None or self._network_generation != self.generation:
+            from foonql.rdf.convert import network_from_rows, network_from_triples
+
+            if self.kind == "remote":
+                self._network = network_from_rows(**{
+                    name: self.named_select(f"read_{name}")
+                    for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources")
+                })
+            else:
+                self._network = network_from_triples(
+                    (quad.subject.value, quad.predicate.value, quad.object.value)
+                    for quad in self.store.quads_for_pattern(None, None, None, ox.DefaultGraph()))
             self._network_generation = self.generation
         return self._network
 
@@ -258,9 +359,15 @@ class KnowledgeBase:
         return self.select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }")[0][0]
 
     def rdf_graph(self) -> rdflib.Graph:
-        """Every triple as an rdflib graph (for RDF formats): the store's own, or a remote one's copy."""
+        """Every triple as an rdflib graph (for RDF formats): a view of the store, or a remote one's copy."""
         if self.kind != "remote":
-            return self.graph
+            if self._view is None:
+                from oxrdflib import OxigraphStore  # imports rdflib's SPARQL machinery: only when asked
+
+                self._view = rdflib.Graph(store=OxigraphStore(store=self.store), identifier=DATASET_DEFAULT_GRAPH_ID)
+                for prefix, iri in PREFIXES.items():
+                    self._view.bind(prefix, iri)
+            return self._view
         result = self.query("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o }")
         graph = result.graph if result.graph is not None else rdflib.Graph()
         for prefix, iri in PREFIXES.items():
@@ -272,23 +379,14 @@ class KnowledgeBase:
         self.update("DELETE WHERE { ?s ?p ?o }")
 
     def close(self) -> None:
-        if self.graph is not None:
-            self.graph.close()
+        self._view = None
+        self.store = None
 
     def __enter__(self) -> KnowledgeBase:
         return self
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-
-def oxigraph_graph() -> rdflib.Graph:
-    """An rdflib graph over a new Oxigraph store, bound to its default graph.
-
-    Bound to the default graph, queries and updates go to Oxigraph's own SPARQL
-    engine instead of rdflib's much slower one.
-    """
-    return rdflib.Graph(store="Oxigraph", identifier=DATASET_DEFAULT_GRAPH_ID)
 
 
 _SCHEME = re.compile(r"^([A-Za-z][A-Za-z0-9+.-]*)://")
@@ -310,7 +408,7 @@ def _lock_holder(folder: Path) -> int | None:
 
 def _open_folder(path: Path, create: bool, wait: float, shared: bool) -> KnowledgeBase:
     """The Oxigraph store in ``path``: held from now on, waiting up to ``wait`` seconds while another
-    process holds it, or (``shared``) read without a lock and held only while writing."""
+    process holds it, or (``shared``) read without its lock and held only while writing."""
     if path.exists() and not path.is_dir():
         raise StoreError(f"{path} is a file, not a knowledge base folder")
     if path.is_dir() and any(path.iterdir()) and not (path / "CURRENT").is_file():
@@ -319,29 +417,28 @@ def _open_folder(path: Path, create: bool, wait: float, shared: bool) -> Knowled
         raise StoreError(f"there is no knowledge base at {path} (--create makes a new one)")
     path.mkdir(parents=True, exist_ok=True)
     if not shared:
-        return KnowledgeBase(_open_writer(path, wait), str(path), "oxigraph")
-    if not (path / "CURRENT").is_file():
-        _open_writer(path, wait).close()  # make the new store
-    return KnowledgeBase(_open_reader(path), str(path), "oxigraph", shared=path, wait=wait)
-
-
-def _open_reader(path: Path) -> rdflib.Graph:
-    """A read-only handle on the store in ``path``: no lock, the store as it is when opened."""
+        return KnowledgeBase(_open_writer(path, wait), str(path), "oxigraph", folder=path)
+    try:  # make a new store, or undo a load cut short, when no other process writes it
+        _open_writer(path, 0.0 if (path / "CURRENT").is_file() else wait)
+        gc.collect()
+    except StoreError:
+        if not (path / "CURRENT").is_file():
+            raise
     try:
         store = ox.Store.read_only(str(path))
     except OSError as error:
         raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
-    return rdflib.Graph(store=OxigraphStore(store=store), identifier=DATASET_DEFAULT_GRAPH_ID)
+    return KnowledgeBase(store, str(path), "oxigraph", folder=path, shared=True, wait=wait)
 
 
-def _open_writer(path: Path, wait: float) -> rdflib.Graph:
-    """The store in ``path`` opened for writing (its lock taken), waiting up to ``wait`` seconds for it."""
+def _open_writer(path: Path, wait: float) -> ox.Store:
+    """The store in ``path`` opened for writing (its lock taken, a load cut short undone), waiting up to
+    ``wait`` seconds while another process holds it."""
     deadline = time.monotonic() + wait
     while True:
-        graph = oxigraph_graph()
         try:
-            graph.open(str(path))
-            return graph
+            rollback.recover(path)
+            return ox.Store(str(path))
         except OSError as error:
             if "lock" not in str(error).lower():
                 raise StoreError(f"cannot open the Oxigraph store at {path}: {error}") from error
@@ -377,7 +474,7 @@ def open_kb(spec: str | Path | None = None, *, create: bool = True, wait: float 
     """
     text = "memory" if spec is None else str(spec)
     if text == "memory":
-        return KnowledgeBase(oxigraph_graph(), "memory", "oxigraph")
+        return KnowledgeBase(ox.Store(), "memory", "oxigraph")
     scheme = _SCHEME.match(text)
     if scheme and scheme[1].lower() in ("http", "https"):
         endpoint = SparqlEndpoint(text, timeout)
