@@ -244,7 +244,7 @@ class _Parser:
             flag = flag[:-1].rstrip()
         if not flag:
             moving = None
-        elif flag.isascii() and flag.isdigit() and int(flag) <= 1:
+        elif flag.isascii() and flag.isdigit() and flag.lstrip("0") in ("", "1"):
             moving = flag.strip("0") == "1"
         else:
             raise self._fail(fields, 2, f"expected a motion identifier 0 or 1, found {flag!r}")
