@@ -330,6 +330,10 @@ class KnowledgeBase:
             graph.bind(prefix, iri)
         return graph
 
+    def ntriples(self) -> str:
+        """Every triple of an Oxigraph store's default graph as N-Triples (Oxigraph's own writer)."""
+        return self.store.dump(format=ox.RdfFormat.N_TRIPLES, from_graph=ox.DefaultGraph()).decode("utf-8")
+
     def clear(self) -> None:
         """Remove every triple."""
         self.update("DELETE WHERE { ?s ?p ?o }")
