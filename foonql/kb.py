@@ -98,7 +98,7 @@ def write_dataset_dump(name: str, path: str | os.PathLike | None = None) -> Path
     """
     kb = open_store()
     load(kb, [dataset_dir(name)], show_progress=False)
-    lines = sorted(kb.ntriples().splitlines())
+    lines = sorted(kb.dump_ntriples().decode().splitlines())
     target = Path(path) if path else data_path(DATASETS) / f"{name}.nt.gz"
     target.write_bytes(gzip.compress(("\n".join(lines) + "\n").encode(), compresslevel=9, mtime=0))
     return target
