@@ -11,7 +11,6 @@ import os
 from collections.abc import Iterable
 from pathlib import Path
 
-import pyoxigraph as ox
 
 from foonql.choices import DATASET_NAMES, EXPORT_FORMATS
 from foonql.data import DATASETS, RECIPES, data_path
@@ -100,7 +99,7 @@ def write_dataset_dump(name: str, path: str | os.PathLike | None = None) -> Path
     """
     kb = open_store()
     load(kb, [dataset_dir(name)], show_progress=False)
-    lines = sorted(kb.store.dump(format=ox.RdfFormat.N_TRIPLES, from_graph=ox.DefaultGraph()).decode().splitlines())
+    lines = sorted(kb.dump_ntriples().decode().splitlines())
     target = Path(path) if path else data_path(DATASETS) / f"{name}.nt.gz"
     target.write_bytes(gzip.compress(("\n".join(lines) + "\n").encode(), compresslevel=9, mtime=0))
     return target

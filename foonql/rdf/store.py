@@ -211,6 +211,12 @@ class KnowledgeBase:
                 raise StoreError(f"update failed on {self.location}: {error}") from error
         self.changed()
 
+    def dump_ntriples(self) -> bytes:
+        """The default graph as N-Triples (Oxigraph's native serialiser); remote: its CONSTRUCT copy."""
+        if self.kind == "remote":
+            return self.rdf_graph().serialize(format="nt", encoding="utf-8")
+        return self.store.dump(format=ox.RdfFormat.N_TRIPLES, from_graph=ox.DefaultGraph())
+
     def load_ntriples(self, data: bytes) -> None:
         """Add N-Triples ``data`` to the default graph in one transaction (Oxigraph's native parser)."""
         if self.kind == "remote":
