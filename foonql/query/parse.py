@@ -89,15 +89,20 @@ def parse_query(text: str, source: str = "<string>") -> ast.Script:
 _FIRST_WORD = re.compile(r"\s*(?P<word>[A-Za-z]*)")
 
 
+_SURROGATE = re.compile(r"[\ud800-\udfff]")
 _TOO_DEEP = f"nested more than {MAX_NESTING} levels deep (brackets and NOTs); split the statement"
 
 
 def _check_nesting(text: str, blanked: str, source: str) -> None:
-    """Refuse text nested deeper than :data:`MAX_NESTING` before the recursive grammar sees it.
+    """Refuse text nested deeper than :data:`MAX_NESTING` before the recursive grammar sees it
+    (and text holding half a surrogate pair, which no file or store can encode).
 
     A level is an open bracket, or a ``NOT`` whose operand has not begun yet
     (``NOT NOT x`` is two levels, ``NOT a AND NOT b`` one).
     """
+    if (surrogate := _SURROGATE.search(text)) is not None:  # only from a str, never from a UTF-8 file
+        raise QuerySyntaxError(f"U+{ord(surrogate.group()):04X} is half a surrogate pair, not a character",
+                               Span.at(text, surrogate.start(), surrogate.end(), source), text)
     levels = [0]  # per open bracket: the NOTs still waiting for their operand
     for token in tokenize(blanked, comments=False):
         if token.text in _OPENERS:

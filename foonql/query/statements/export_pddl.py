@@ -56,7 +56,7 @@ class ExportPddlResult(StatementResult):
 
 
 def compile_export_pddl(node: ast.ExportPddl, ctx: QueryContext) -> ExportPddlOp:
-    return ExportPddlOp(node, compile_make(node.make, ctx), ctx.output_path(node.path))
+    return ExportPddlOp(node, compile_make(node.make, ctx), ctx.output_path(node.path, node))
 
 
 def run_export_pddl(op: ExportPddlOp, runtime: Runtime) -> ExportPddlResult:
