@@ -18,8 +18,13 @@ __all__ = [
     "CENTRALITY_DIRECTIONS",
     "FREQUENCY_KINDS",
     "FREQUENCY_COUNTS",
+    "FREQUENCY_COMPOSITES",
+    "FREQUENCY_COMPOSITE",
+    "CENTRALITY_CONVENTIONS",
+    "CENTRALITY_CONVENTION",
     "MAX_DRAWN_UNITS",
     "EXPORT_FORMATS",
+    "GOAL_EXPORT_FORMATS",
     "EXPORT_SUFFIXES",
     "EXPORT_SUFFIXES_ALSO",
 ]
@@ -54,6 +59,18 @@ FREQUENCY_COUNTS = ("units", "occurrences")
 FREQUENCY_COUNT = "units"
 """What a frequency counts over unless told."""
 
+FREQUENCY_COMPOSITES = ("fold", "apart")
+"""How composite motions (``pour*``) count: under their motion type (as the reference does), or apart."""
+
+FREQUENCY_COMPOSITE = "fold"
+"""How composite motions count unless told."""
+
+CENTRALITY_CONVENTIONS = ("foonql", "reference")
+"""Whose definitions centrality follows: foonql's (networkx's) or the reference tools'."""
+
+CENTRALITY_CONVENTION = "foonql"
+"""Whose definitions centrality follows unless told."""
+
 DATASET_NAMES = ("foon-111",)
 """The named datasets packaged with foonql (``datasets/<name>/`` and its dump ``<name>.nt.gz``)."""
 
@@ -61,9 +78,13 @@ MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""
 
 EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json", "foon-json")
-"""Formats the knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON and the reference tools' JSON."""
+"""Formats the whole knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON, the reference tools' JSON."""
 
-EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json"}
+GOAL_EXPORT_FORMATS = ("pddl",)
+"""Formats ``foonql export`` writes for one goal and kitchen: PDDL (a domain and a problem)."""
+
+EXPORT_SUFFIXES = {".ttl": "turtle", ".nt": "ntriples", ".jsonld": "jsonld", ".txt": "foon", ".json": "json",
+                   ".pddl": "pddl"}
 """The export format a file name's suffix stands for."""
 
 EXPORT_SUFFIXES_ALSO = {".json": ("foon-json",)}

@@ -41,6 +41,7 @@ from foonql.query.notation import (
     EQUALS,
     EXPORT,
     FOUND,
+    FOR,
     FRAMES,
     FREQUENCY,
     FROM,
@@ -59,6 +60,7 @@ from foonql.query.notation import (
     OBJECT,
     OBJECTS,
     OF,
+    PDDL,
     PLOT,
     PROJECTION,
     SEED,
@@ -81,14 +83,15 @@ from foonql.query.notation import (
     _comma_list,
     _cost_file,
     _either,
-    _inner,
+    _middle,
     _joined,
     _named,
     _punctuation,
     _single,
+    _span,
     cost_expr,
     cost_table_name,
-    goal,
+    named_goal,
     integer,
     kitchen_expr,
     kitchen_name,
@@ -100,7 +103,7 @@ from foonql.query.notation import (
     word,
 )
 
-__all__ = ["KEYWORDS", "STATEMENT", "STATEMENT_KEYWORDS", "STATEMENT_RULES", "statement", "script"]
+__all__ = ["KEYWORDS", "STATEMENT", "STATEMENT_KEYWORDS", "STATEMENT_RULES"]
 
 # --- clauses ---------------------------------------------------------------------------
 
@@ -157,10 +160,13 @@ def _grouped(node_class: type[ast.And] | type[ast.Or], operands: list) -> ast.Co
 
 
 def _fold_condition(tokens: pp.ParseResults) -> ast.Condition:
-    """Operands joined by ``and`` and ``or``, AND binding tighter: ``a or b and c``."""
-    first, *rest = tokens["operands"]
-    conjunctions = [[first]]
-    for operator, operand in zip(tokens.get("operators", ()), rest):
+    """Operands joined by ``and`` and ``or``, AND binding tighter: ``a or b and c``.
+
+    The tokens are read by position (``operand (operator operand)*``).
+    """
+    conjunctions = [[tokens[0]]]
+    for index in range(1, len(tokens), 2):
+        operator, operand = tokens[index], tokens[index + 1]
         if operator == "or":
             conjunctions.append([operand])
         else:
@@ -173,21 +179,22 @@ _LOGIC = _choice(tokens.LOGIC_WORDS)
 
 def _condition(test: pp.ParserElement, description: str) -> pp.ParserElement:
     """condition<T>: ``test`` combined with NOT, AND, OR and parentheses."""
-    condition = pp.Forward().set_name(description).set_parse_action(_single)
-    negation = pp.Forward().set_name(description).set_parse_action(_single)
+    nested = pp.Forward().set_name(description)
+    negation = pp.Forward().set_name(description)
     # negation<T> ::= "NOT" negation<T> | "(" condition<T> ")" | T
     negation <<= (
         test
-        | _Node(NOT - negation("operand"), lambda t, span: ast.Not(t["operand"], span=span))
-        | (LPAR - condition("inner") - _punctuation(")", "`AND`, `OR` or `)`")).set_parse_action(_inner)
+        | _Node(NOT - negation, lambda t, span: ast.Not(t[-1], span=span))
+        | (LPAR - nested - _punctuation(")", "`AND`, `OR` or `)`")).set_parse_action(_middle)
     ).set_name(description)
     # condition<T>   ::= conjunction<T> ( "OR" conjunction<T> )*
     # conjunction<T> ::= negation<T> ( "AND" negation<T> )*
     # (read as one flat list of negations and operators, then folded by precedence:
     # a rule per level cost a dozen parse calls per test)
-    condition <<= (
-        negation("operands*") + pp.ZeroOrMore(_LOGIC("operators*") - negation("operands*"))
+    condition = (
+        negation + pp.ZeroOrMore(_LOGIC - negation)
     ).set_parse_action(_fold_condition).set_name(description)
+    nested <<= condition
     return condition
 
 
@@ -220,7 +227,14 @@ label_condition = _condition(label_test, "a condition (on `label`)")
 
 def _statement(expr: pp.ParserElement, build: Callable[[pp.ParseResults, Span], ast.Node],
                description: str) -> pp.ParserElement:
-    return _Node(expr, build).set_name(description)
+    """The rule of one statement, given the text of that statement alone (up to its ``;``).
+
+    Its span runs from its first word to the end of the text it is given (its
+    ``;``), so it needs no element of its own to find where it ends.
+    """
+    def action(text: str, loc: int, tokens: pp.ParseResults) -> ast.Node:
+        return build(tokens, _span(text, loc, len(text)))
+    return expr.copy().set_parse_action(action).set_name(description)
 
 
 # load ::= "LOAD" "DATASET"? string ( "," string )* ";"
@@ -256,7 +270,7 @@ costs_def = _statement(
 )
 
 # make_head ::= "MAKE" goal "GIVEN" kitchen_expr
-make_head = (MAKE - goal("goal") - GIVEN - kitchen_expr("kitchen")).set_name(
+make_head = (MAKE - named_goal("goal") - GIVEN - kitchen_expr("kitchen")).set_name(
     "`MAKE` goal `GIVEN` kitchen")
 
 
@@ -329,10 +343,22 @@ projection = _statement(
     lambda t, span: ast.Projection(t.get("level"), t.get("path"), span=span),
     "a PROJECTION statement",
 )
-# export ::= "EXPORT" format "TO" string ";"
+def _export(tokens: pp.ParseResults, span: Span) -> ast.Export | ast.ExportPddl:
+    if "format" in tokens:
+        return ast.Export(tokens["format"], tokens["path"], span=span)
+    return ast.ExportPddl(tokens["make"], tokens["path"], span=span)
+
+
+# (the MAKE that EXPORT PDDL names, as a node of its own)
+_pddl_make = _Node(make_head + pp.Opt(at_level),
+                   lambda t, span: ast.Make(t["goal"], t["kitchen"], level=t.get("level"), span=span))
+
+# export ::= "EXPORT" ( format | "PDDL" "FOR" make_head at_level? ) "TO" string ";"
 export = _statement(
-    EXPORT - export_format("format") - TO - string_literal("path") - SEMI,
-    lambda t, span: ast.Export(t["format"], t["path"], span=span),
+    EXPORT - (export_format("format") | (PDDL - FOR - _pddl_make("make"))).set_name(
+        _either([f"`{word}`" for word in (*tokens.EXPORT_WORDS, "pddl")]))
+    - TO - string_literal("path") - SEMI,
+    _export,
     "an EXPORT statement",
 )
 # stats ::= "STATS" ";"
@@ -411,10 +437,6 @@ for _rule in STATEMENT_RULES.values():
     _rule.parse_with_tabs()
 del _rule
 
-statement = pp.MatchFirst(list(STATEMENT_RULES.values())).set_name(STATEMENT)
-
 # script ::= statement*
-# (comments must be blanked first, see tokens.blank_comments; parse_query splits the
-# script at the `;` that end statements and parses each by the rule its first word names)
-script = (pp.ZeroOrMore(statement) + pp.StringEnd().set_name(STATEMENT)).set_name("a script")
-script.parse_with_tabs()
+# (parse_query blanks the comments, splits the script at the `;` that end statements and
+# parses each part by the rule its first word names)

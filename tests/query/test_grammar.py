@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 from foonql.errors import Span
 from foonql.query import ast, grammar, notation, parse_query, quote_string
+from foonql.query.tokens import is_keyword
 
 HERE = Span(0, 0, 1, 1)  # spans take no part in equality
 
@@ -135,6 +136,8 @@ CASES = {
     "PROJECTION ;": ast.Projection(span=HERE),
     'PROJECTION AT LEVEL 1 TO "projection" ;': ast.Projection(1, "projection", span=HERE),
     'EXPORT TURTLE TO "foon.ttl" ;': ast.Export("turtle", "foon.ttl", span=HERE),
+    'EXPORT PDDL FOR MAKE "tea" GIVEN home AT LEVEL 2 TO "tea.pddl" ;':
+        ast.ExportPddl(make(ast.Phrase("tea", span=HERE), HOME, level=2), "tea.pddl", span=HERE),
     'export JsonLD to "foon.jsonld" ;': ast.Export("jsonld", "foon.jsonld", span=HERE),
     "STATS ;": ast.Stats(span=HERE),
     'SPARQL """SELECT * WHERE { ?s ?p "a\\n" } -- kept""" ;':
@@ -275,7 +278,9 @@ def test_any_text_survives_quote_string_and_parsing(label):
 
 SPACE = st.sampled_from(["", " ", "  ", "\n", " \n  "])
 WORD = st.from_regex(r"\w[\w'-]{0,8}", fullmatch=True)
-ITEM = st.one_of(WORD, st.text(max_size=8).map(quote_string))
+# bare labels of several words (a statement or clause keyword would end the run)
+WORDS = st.lists(WORD.filter(lambda word: not is_keyword(word)), min_size=1, max_size=3).map(" ".join)
+ITEM = st.one_of(WORD, WORDS, st.text(max_size=8).map(quote_string))
 
 
 @st.composite
