@@ -41,7 +41,7 @@ def test_the_command_line_refuses_a_mistyped_folder_in_one_line(tmp_path, capsys
     assert main(["stats", "--kb", str(tmp_path / "typo"), "--create"]) == 0
 
 
-@pytest.mark.parametrize("spec", ["ftp://host/x", "file:///tmp/x", "sparql://x"])
+@pytest.mark.parametrize("spec", ["ftp://host/x", "file:///srv/x", "sparql://x"])
 def test_an_address_of_another_scheme_is_refused(spec, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     with pytest.raises(StoreError, match="a knowledge base is a folder or an http"):
