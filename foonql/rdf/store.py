@@ -52,17 +52,20 @@ _XSD = "http://www.w3.org/2001/XMLSchema#"
 _NUMBERS = {f"{_XSD}integer": int, f"{_XSD}double": float, f"{_XSD}decimal": float, f"{_XSD}float": float}
 
 
+def _typed(value: str, datatype: str | None) -> str | int | float | bool:
+    """A term's lexical ``value`` as a plain Python value: numbers and booleans by ``datatype``, else text."""
+    if datatype in _NUMBERS:
+        return _NUMBERS[datatype](value)
+    if datatype == f"{_XSD}boolean":
+        return value in ("true", "1")
+    return value
+
+
 def _plain(term: ox.NamedNode | ox.BlankNode | ox.Literal | None) -> str | int | float | bool | None:
     """An Oxigraph term as a plain Python value."""
     if term is None:
         return None
-    if isinstance(term, ox.Literal):
-        datatype = term.datatype.value
-        if datatype in _NUMBERS:
-            return _NUMBERS[datatype](term.value)
-        if datatype == f"{_XSD}boolean":
-            return term.value in ("true", "1")
-    return term.value
+    return _typed(term.value, term.datatype.value if isinstance(term, ox.Literal) else None)
 
 
 _TURTLE_HEADER = f"BASE <{FOONID}>\n" + "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
@@ -114,14 +117,7 @@ def _prefix_block() -> str:
 
 def _json_value(term: dict | None) -> str | int | float | bool | None:
     """A term of SPARQL JSON results as a plain Python value, as :func:`_plain` gives it."""
-    if term is None:
-        return None
-    datatype = term.get("datatype")
-    if datatype in _NUMBERS:
-        return _NUMBERS[datatype](term["value"])
-    if datatype == f"{_XSD}boolean":
-        return term["value"] in ("true", "1")
-    return term["value"]
+    return None if term is None else _typed(term["value"], term.get("datatype"))
 
 
 class KnowledgeBase:
