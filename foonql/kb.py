@@ -20,15 +20,12 @@ from foonql.formats import (
     generate_foon_json,
     iter_foon_files,
     read_subgraph,
-    write_fga_json,
-    write_foon,
-    write_foon_json,
 )
 from foonql.model import FoonNetwork, Subgraph
 from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
-from foonql.rdf.exchange import RDF_FORMATS, export_rdf, rdf_format_of, rdf_text, read_rdf
+from foonql.rdf.exchange import RDF_FORMATS, rdf_format_of, rdf_text, read_rdf
 from foonql.rdf.iris import content_digest, source_iri
 from foonql.rdf.merge import SourceInfo, merge_stream, source_namer
 
@@ -186,17 +183,9 @@ def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
     """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text), json or foon-json.
 
     ``foon-json`` is the reference FOON tools' JSON (:mod:`foonql.formats.fga_json`).
+    The file holds what :func:`export_text` gives, UTF-8 with LF line ends.
     """
-    if fmt in RDF_FORMATS:
-        export_rdf(kb, path, fmt)
-    elif fmt == "foon":
-        write_foon(kb.network(), path)
-    elif fmt == "json":
-        write_foon_json(kb.network(), path)
-    elif fmt == "foon-json":
-        write_fga_json(kb.network(), path)
-    else:
-        raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")
+    Path(path).write_text(export_text(kb, fmt), encoding="utf-8", newline="\n")
 
 
 def export_text(kb: KnowledgeBase, fmt: str) -> str:
