@@ -19,11 +19,12 @@ constraint only:
   lowest height) goes to the container's centre, 2.5 cm over its base, and
   the path below the rim is kept inside the opening: nine of its samples
   are constrained, their horizontal offsets scaled to fit;
-- scoop: a sweep along the base, tip first: on the handle's side of the
-  container, at its centre (the lowest sample, the bowl's leading edge
-  :data:`SCOOP_DEPTH` over its base, tipped 12 degrees tip down), on the
-  tip's side; the end 12 cm over the container's rim, the bowl tipped back
-  6 degrees (:data:`SCOOP_TILTS`).
+- scoop: the spoon's open tip follows the container's shape: down on the
+  handle's side, along the base :data:`SCOOP_DEPTH` over it to the far
+  wall, up that wall until its floor is level with the rim, out tipped
+  back (:data:`SCOOP_TILTS`); tipped all the while just enough that its
+  straight handle clears the near rim (:func:`scoop_tilt`), points every
+  :data:`SCOOP_EVERY` samples constrained.
 
 The second generation adds, at t*, the start trajectory's position there
 shifted by the gap between where its key point was and where it must be;
@@ -40,7 +41,8 @@ from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
-__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_SWEEP", "SCOOP_MARGIN", "SCOOP_TILTS", "rotation_matrices", "key_constraints",
+__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_SWEEP", "SCOOP_RISE", "SCOOP_EVERY", "SCOOP_MARGIN",
+           "SCOOP_RIM_CLEARANCE", "SCOOP_LEAST_TILT", "SCOOP_STEEPEST", "SCOOP_TILTS", "scoop_tilt", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
@@ -69,23 +71,33 @@ SPREAD_TILT = math.radians(40)
 """How far (rad) a spreading spoon is tipped, open tip down, over what it spreads on (it is carried tipped back)."""
 SPREAD_HEIGHT = 0.012
 """Height (m) of a spreading spoon's tip over the top of what it spreads on."""
-SCOOP_DEPTH = 0.003
-"""Height (m) of the lowest point of a scoop's bowl (its leading bottom edge) over the container's base."""
+SCOOP_DEPTH = 0.001
+"""Height (m) of a scoop's open tip (its bowl's leading bottom edge) over the container's base as it sweeps."""
 
 TOOL_ELEVATION = {"stir": math.radians(55), "mix": math.radians(55), "scoop": math.radians(20), "chop": 0.0, "mash": 0.0,
                   "spread": math.radians(-6)}
 """Elevation (rad) of a tool's handle over the horizontal at the start of each tool skill."""
 
 SCOOP_SWEEP = 40
-"""Samples (of 500) between a scoop's entry on the handle's side, its lowest point and its end on the tip's side."""
-SCOOP_MARGIN = 0.006
+"""Samples (of 500) between a scoop's entry on the handle's side, its lowest point and the far wall."""
+SCOOP_RISE = 60
+"""Samples (of 500) in which a scoop's tip rises up the far wall until the bowl's floor is level with the rim."""
+SCOOP_EVERY = 10
+"""A scoop's path is constrained every this many samples (its tilt must hold between them)."""
+SCOOP_MARGIN = 0.002
 """Metres a scoop's sweep keeps the bowl's ends from the container's walls."""
-SCOOP_TILTS = (math.radians(12), math.radians(-6))
-"""The spoon bowl's tilt, its open tip down (rad), at the scoop's lowest point and as it lifts out.
+SCOOP_RIM_CLEARANCE = 0.0
+"""Metres a scooping spoon's handle keeps over the container's near rim (0: it may graze it)."""
+SCOOP_LEAST_TILT = math.radians(5)
+"""The least tilt (rad, open tip down) of a spoon's bowl in the container: its leading edge goes under the pieces."""
+SCOOP_STEEPEST = math.radians(60)
+"""The steepest a spoon's bowl is tipped in a container (a narrow deep one would ask more)."""
+SCOOP_TILTS = (SCOOP_LEAST_TILT, math.radians(-6))
+"""The spoon bowl's tilt, its open tip down (rad), at its least in the container and as it lifts out over the rim.
 
-The bowl enters tipped towards its open tip as the demonstrations do,
-ploughs under the contents, tip first and nearly level, and comes up tipped
-back towards the handle, so that what it took rolls against its back wall.
+In the container the bowl is tipped only as much as its handle needs to
+clear the near rim (:func:`scoop_tilt`); it comes out tipped back towards
+the handle, so that what it took rolls against its back wall.
 """
 
 
@@ -291,34 +303,100 @@ def _spread_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray
                               "theta": float(theta)} for k in picked}
 
 
+def scoop_tilt(target: ShapeSpec, moved: ShapeSpec, x: float, z: float, rim: float) -> float:
+    """The least tilt (rad, open tip down) at which a straight spoon's handle clears the container's near rim.
+
+    The spoon's frame (the middle of its bowl's floor) is at ``x`` along the
+    sweep (from the container's axis, its handle towards +x: the near wall
+    is at the inner radius on that side) and at height ``z``; its handle
+    runs along the floor from the top of the bowl's back wall, so it must
+    rise over the near wall :data:`SCOOP_RIM_CLEARANCE` above ``rim``.
+    Never less than :data:`SCOOP_LEAST_TILT`, never more than
+    :data:`SCOOP_STEEPEST`.
+    """
+    distance = max(inner_radius(target) - x, 0.01)
+    needed = math.atan2(rim + SCOOP_RIM_CLEARANCE - z - _bowl(moved)[1], distance)
+    return min(SCOOP_STEEPEST, max(SCOOP_LEAST_TILT, needed))
+
+
+def _bowl(moved: ShapeSpec) -> tuple[float, float]:
+    """A scooping tool's bowl length and wall height (a flat tool's length and thickness)."""
+    return (moved.size[0], moved.size[2]) if moved.kind == "spoon" else (moved.extent[0], moved.extent[2])
+
+
+def _tip_at(target: ShapeSpec, moved: ShapeSpec, tip_x: float, tip_z: float,
+            rim: float) -> tuple[float, float, float]:
+    """The spoon's frame (x, z) and tilt that put its open tip's bottom edge at (``tip_x``, ``tip_z``).
+
+    The tip is half the bowl's length ahead (-x) of the frame, lower by the
+    tilt; the tilt is :func:`scoop_tilt`'s for the frame (found by fixed
+    point, two rounds suffice: the tilt changes slowly with the frame).
+    """
+    half = _bowl(moved)[0] / 2
+    x, z, tilt = tip_x + half, tip_z, SCOOP_LEAST_TILT
+    for _ in range(3):
+        tilt = scoop_tilt(target, moved, x, z, rim)
+        x, z = tip_x + half * math.cos(tilt), tip_z + half * math.sin(tilt)
+    return x, z, tilt
+
+
 def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, centre: np.ndarray, base: float,
                        rim: float) -> dict[int, dict[str, float]]:
-    """A scoop's key constraints: a sweep along the container's base, tip first, from wall to wall, then out.
+    """A scoop's key constraints: down, along the base tip first, up the far wall, out: the container's shape.
 
-    At the first trajectory's lowest sample the bowl is at the container's
-    centre, tipped :data:`SCOOP_TILTS` [0] tip down, its leading edge
-    :data:`SCOOP_DEPTH` over the base; :data:`SCOOP_SWEEP` samples before it
-    the bowl is as low on the handle's side, and as many after it on the
-    tip's side, each as far from the centre as the container's inner radius
-    allows (less half the bowl and :data:`SCOOP_MARGIN`): the bowl ploughs
-    along the base through the contents and pushes what it meets against
-    the far wall, onto its floor. At the end it is 12 cm over the rim,
-    tipped back by :data:`SCOOP_TILTS` [1]. The tilt is given as the task
-    frame's theta: the handle is raised :data:`TOOL_ELEVATION` in that
-    frame, so theta = elevation - tilt. A wide bowl is swept further than a
-    jar; the path is then bent onto these points exactly
-    (:func:`foonql.motion.generate.meet_constraints`).
+    The spoon's open tip follows the container: it goes down on the
+    handle's side, sweeps along the base :data:`SCOOP_DEPTH` over it, tip
+    first, from where the bowl's back clears the near wall to
+    :data:`SCOOP_MARGIN` from the far wall (:data:`SCOOP_SWEEP` samples each
+    side of the first trajectory's lowest one: a wide bowl is swept further
+    than a jar), pushing what it meets against the far wall and onto its
+    floor; it then rises up that wall (:data:`SCOOP_RISE` samples), whose
+    face holds the load on the floor behind the open tip, until the floor
+    is level with the rim, goes over it tipped back by :data:`SCOOP_TILTS`
+    [1] and ends 12 cm over the rim at the centre. All along, the bowl is
+    tipped (open tip down) just enough for its straight handle to clear the
+    near rim (:func:`scoop_tilt`): steep in a deep jar, nearly level in a
+    pan; the tilt is given as the task frame's theta (the handle is raised
+    :data:`TOOL_ELEVATION` in that frame, so theta = elevation - tilt).
+    Points every :data:`SCOOP_EVERY` samples are constrained; the path is
+    then bent onto them exactly (:func:`foonql.motion.generate.meet_constraints`).
     """
     low = int(np.argmin(first[:, 2]))
-    half = moved.size[0] / 2 if moved.kind == "spoon" else moved.extent[0] / 2
+    length, height = _bowl(moved)
     elevation = TOOL_ELEVATION["scoop"]
-    low_tilt, out_tilt = SCOOP_TILTS
-    reach = max(0.0, inner_radius(target) - half - SCOOP_MARGIN)
-    z = float(base + SCOOP_DEPTH + half * math.sin(low_tilt))
-    enter, leave = max(1, low - SCOOP_SWEEP), min(len(first) - 2, low + SCOOP_SWEEP)
-    constraints = {enter + 1: {"x": float(centre[0] + reach), "y": float(centre[1]), "z": z},
-                   low + 1: {"x": float(centre[0]), "y": float(centre[1]), "z": z, "theta": elevation - low_tilt},
-                   leave + 1: {"x": float(centre[0] - reach), "y": float(centre[1]), "z": z},
-                   len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(rim + 0.12),
-                                "theta": elevation - out_tilt}}
+    inner = inner_radius(target)
+    floor = float(base + SCOOP_DEPTH)
+    top = rim + SCOOP_RIM_CLEARANCE - height
+    last = len(first)
+    enter = max(2, low - SCOOP_SWEEP)
+    wall = min(last - 3 * SCOOP_EVERY, low + SCOOP_SWEEP)
+    risen = min(last - 2 * SCOOP_EVERY, wall + SCOOP_RISE)
+    over = min(last - SCOOP_EVERY, risen + SCOOP_EVERY * 2)
+    lead = max(2, round(last * STIR_LEAD_IN))
+
+    def far_tip(tip_z: float) -> float:  # the front of the side walls, leaning forward, kept off the far wall
+        tilt = _tip_at(target, moved, -(inner - SCOOP_MARGIN), tip_z, rim)[2]
+        return -(inner - SCOOP_MARGIN - height * math.sin(tilt))
+
+    near_tip = inner - SCOOP_MARGIN - length * math.cos(_tip_at(target, moved, 0.0, floor, rim)[2])
+    points: dict[int, tuple[float, float, float]] = {}
+
+    def segment(begin: int, end: int, tip0: tuple[float, float], tip1: tuple[float, float], along_wall: bool) -> None:
+        for k in range(begin, end + 1, SCOOP_EVERY):
+            share = (k - begin) / max(end - begin, 1)
+            tip_z = tip0[1] + share * (tip1[1] - tip0[1])
+            tip_x = far_tip(tip_z) if along_wall else tip0[0] + share * (tip1[0] - tip0[0])
+            points[k] = _tip_at(target, moved, tip_x, tip_z, rim)
+
+    near_tip = max(near_tip, far_tip(floor))
+    segment(lead, enter, (near_tip, rim + 0.01), (near_tip, floor), False)
+    segment(enter, wall, (near_tip, floor), (far_tip(floor), floor), False)
+    segment(wall, risen, (0.0, floor), (0.0, top), True)
+    constraints = {k: {"x": float(centre[0] + x), "y": float(centre[1]), "z": float(z),
+                       "theta": float(elevation - tilt)} for k, (x, z, tilt) in points.items()}
+    out = _tip_at(target, moved, far_tip(top), rim + 0.01, rim)
+    constraints[over] = {"x": float(centre[0] + out[0]), "y": float(centre[1]), "z": float(out[1]),
+                         "theta": float(elevation - SCOOP_TILTS[1])}
+    constraints[last] = {"x": float(centre[0]), "y": float(centre[1]), "z": float(rim + 0.12),
+                         "theta": float(elevation - SCOOP_TILTS[1])}
     return constraints
