@@ -63,8 +63,9 @@ from foonql.sim.processes import (
 from foonql.sim.report import StepResult
 from foonql.sim.robot import HOME_POSTURE, REACH_TOLERANCE, Pose
 from foonql.sim.scene import KitchenScene
-from foonql.sim.skills import key_constraints, stroke_start
+from foonql.sim.skills import EXACT_SKILLS, key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
+from foonql.sim.turning import finish_flip, peel_skin
 
 __all__ = ["STEP_FAILURES", "TRANSIT_SPEED", "CARRY_SPEED", "StepExecutor"]
 
@@ -86,8 +87,6 @@ _JOINT_SPEED = 1.0
 _LEAD_IN = 0.1
 _REACH_EVERY = 5
 _PLACING = ("pick-and-place", *LID_SKILLS)
-_EXACT = ("scoop",)
-"""Skills whose generated path is bent onto its key constraints exactly (a scoop's sweep has more than its harmonics fit)."""
 
 
 def _pose_of(sample: np.ndarray) -> Pose:
@@ -168,6 +167,8 @@ class StepExecutor:
         self.planned.clear()
         self.reached.clear()
         self.scene.keep_awake({task.moved, task.target, *task.contents})
+        if task.skill == "peel":  # a step of steps: each strip of skin taken off (foonql.sim.turning)
+            return peel_skin(self, staged, task)
         if task.skill in PROCESS_SKILLS:  # the hand presses the switch: it must collide with it
             return self._process(staged, task, start)
         bodies = (*self.scene.bodies(task.target), *self.scene.bodies(task.moved))
@@ -374,6 +375,8 @@ class StepExecutor:
         scene = self.scene
         if task.skill in ("crack", "squeeze"):
             return self._crack(task, put_back)
+        if task.skill == "flip":
+            return finish_flip(self, task, table_pose)
         if task.skill in _PLACING:
             self._let_go()
             scene.settle_until_still(task.moved, STILL_SPEED, 0.5, at_most=1.5)
@@ -432,8 +435,10 @@ class StepExecutor:
         keys = key_constraints(task.skill, first, self.scene.objects[task.moved].spec, target.spec,
                                to_task.compose(goal), self.placed.get(task.target, 0),
                                None if stack is None else stack - held.position[2], self.piece_by_piece)
-        path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values
-        path = meet_constraints(path, {**start, **keys}) if task.skill in _EXACT else path.copy()
+        if task.skill in EXACT_SKILLS:  # the model's own path, bent onto its many key points
+            path = meet_constraints(first, {**start, **keys})
+        else:
+            path = generate_motion(motion, {**start, **keys}, self.lam, self.library).values.copy()
         if task.skill in ("chop", "mash"):  # the tool is lifted over the object: its approach is not needed
             path = path[max(0, stroke_start(first) - round(len(path) * _LEAD_IN)):]
         lead = max(2, round(len(path) * _LEAD_IN))

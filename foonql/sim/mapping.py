@@ -23,7 +23,7 @@ from foonql.sim.shapes import ShapeTable
 __all__ = ["SKILLS", "HEAT_SOURCES", "BLENDERS", "StepTask", "Unmapped", "map_unit", "container_of", "contents_of"]
 
 SKILLS = ("pick-and-place", "pour", "sprinkle", "stir", "mix", "scoop", "chop", "mash", "spread", "crack", "squeeze",
-          *LID_SKILLS,
+          "flip", *LID_SKILLS,
           *PROCESS_SKILLS)
 """Canonical motion types and processes the kitchen executes."""
 
@@ -96,6 +96,9 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
     moved, passive = _moved_and_passive(unit)
     if skill in ("heat", "blend", "brew"):
         return _map_heat(unit, shapes, skill)
+    if skill == "peel":  # the fruit or vegetable peeled, moved or held while a peeler moves
+        item = _first([*moved, *passive], shapes, ("ingredient",))
+        return StepTask(skill, item, item) if item else Unmapped("no rigid ingredient among the inputs to peel")
     if skill in ("switch on", "switch off"):  # the appliance, whether or not it is marked as moving
         appliance = next((node for node in unit.input_nodes if node.label in HEAT_SOURCES), None) \
             or (moved or list(unit.input_nodes) or [None])[0]
@@ -115,8 +118,8 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
         if holder is None:
             return Unmapped(f"no container to {skill} with {lid.label!r}")
         return StepTask(skill, lid, holder)
-    if skill == "pick-and-place":
-        return _map_place(unit, moved, passive, shapes)
+    if skill in ("pick-and-place", "flip"):
+        return _map_place(unit, moved, passive, shapes, skill)
     if skill in ("pour", "sprinkle"):
         return _map_pour(unit, skill, moved, passive, shapes)
     if skill in ("chop", "mash"):
@@ -127,16 +130,18 @@ def map_unit(unit: FunctionalUnit, skill: str, shapes: ShapeTable) -> StepTask |
 
 
 def _map_place(unit: FunctionalUnit, moved: list[ObjectNode], passive: list[ObjectNode],
-               shapes: ShapeTable) -> StepTask | Unmapped:
-    item = _first(moved, shapes, ("ingredient", "container", "surface", "utensil"))
+               shapes: ShapeTable, skill: str = "pick-and-place") -> StepTask | Unmapped:
+    """Put (or, for a flip, turn over) the first rigid moved input, in or on where the outputs say it ends."""
+    roles = ("ingredient", "container", "surface", "utensil") if skill == "pick-and-place" else ("ingredient",)
+    item = _first(moved, shapes, roles)
     if item is None:
-        return Unmapped("the moved inputs are pourable contents; a pick-and-place needs a rigid object")
+        return Unmapped(f"the moved inputs are pourable contents or tools; a {skill} needs a rigid object")
     target: ObjectNode | str | None = _output_container(unit, item.label)
     if target is None or target == item.label:
         target = _first(passive, shapes, ("container", "surface")) or _first(passive, shapes, ("ingredient",))
     if target is None:
         return Unmapped(f"no container or surface to put {item.label!r} in or on")
-    return StepTask("pick-and-place", item, target)
+    return StepTask(skill, item, target)
 
 
 def _map_pour(unit: FunctionalUnit, skill: str, moved: list[ObjectNode], passive: list[ObjectNode],

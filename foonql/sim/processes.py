@@ -82,20 +82,22 @@ PROCESSES = {
     "crack": "crack", "break": "crack", "squeeze": "squeeze", "mash": "mash",
     "cover": "cover", "put on lid": "cover", "uncover": "uncover", "remove lid": "uncover", "take off lid": "uncover",
     "take out": "uncover", "attach": "cover", "detach": "uncover", "blend": "blend", "puree": "blend",
-    "brew": "brew", "steep": "brew",
+    "brew": "brew", "steep": "brew", "flip": "flip", "turn over": "flip", "peel": "peel",
 }
 """FOON motion labels without a motion model of their own the kitchen executes, by skill.
 
 ``cover`` and ``uncover`` move a lid, ``crack`` an egg over a bowl and
-``squeeze`` a fruit over a container, by the pick-and-place model
-(:data:`MODEL_OF`); the others are processes
-(:data:`PROCESS_SKILLS`).
+``squeeze`` a fruit over a container, ``flip`` turns an object over and
+``peel`` takes its skin off strip by strip (:mod:`foonql.sim.turning`), by
+the pick-and-place model (:data:`MODEL_OF`); the others are processes
+(:data:`PROCESS_SKILLS`; a peel is listed there too, as it moves no body of
+the unit with respect to another).
 """
 
-PROCESS_SKILLS = ("switch on", "switch off", "heat", "blend", "brew")
+PROCESS_SKILLS = ("switch on", "switch off", "heat", "blend", "brew", "peel")
 LID_SKILLS = ("cover", "uncover")
 MODEL_OF = {"cover": "pick-and-place", "uncover": "pick-and-place", "crack": "pick-and-place",
-            "squeeze": "pick-and-place", "mash": "chop"}
+            "squeeze": "pick-and-place", "mash": "chop", "flip": "pick-and-place", "peel": "pick-and-place"}
 """The motion model a skill without one of its own moves by."""
 
 STATE_TEMPERATURES = {"boiling": 100.0, "boiled": 100.0, "cooked": 90.0, "partly cooked": 70.0, "fried": 120.0,

@@ -41,13 +41,15 @@ from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
-__all__ = ["SIDE_GRASP", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_SWEEP", "SCOOP_RISE", "SCOOP_EVERY", "SCOOP_MARGIN",
+__all__ = ["SIDE_GRASP", "EXACT_SKILLS", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_SWEEP", "SCOOP_RISE", "SCOOP_EVERY", "SCOOP_MARGIN",
            "SCOOP_RIM_CLEARANCE", "SCOOP_LEAST_TILT", "SCOOP_STEEPEST", "SCOOP_TILTS", "scoop_tilt", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
 """Skills whose container is held on its side wall, the hand horizontal, so it can tilt far."""
 
+EXACT_SKILLS = ("scoop", "flip")
+"""Skills whose generated path is bent onto its key constraints exactly (more than the harmonics fit)."""
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
 LIP_CLEARANCE = {"pour": 0.03, "sprinkle": 0.01}
@@ -189,6 +191,10 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     if skill in ("cover", "uncover", "crack", "squeeze"):  # a lid onto the rim or the table; an egg or fruit over the rim
         lift = {"cover": rim + LID_CLEARANCE, "uncover": centre[2] + LID_CLEARANCE}.get(skill, rim + CRACK_HEIGHT)
         return {len(first): {"x": float(centre[0]), "y": float(centre[1]), "z": float(lift)}}
+    if skill == "flip":
+        from foonql.sim.turning import flip_constraints
+
+        return flip_constraints(first, moved, target, centre, base)
     if skill == "spread":
         return _spread_constraints(first, target, centre, centre[2] + target.extent[2] + SPREAD_HEIGHT,
                                    TOOL_ELEVATION["spread"] - SPREAD_TILT)

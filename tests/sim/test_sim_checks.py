@@ -10,7 +10,7 @@ import pybullet as pb
 import pytest
 
 from foonql.formats import parse_foon, read_foon
-from foonql.sim import executor, processes, simulate_task_sequence, skills
+from foonql.sim import executor, processes, simulate_task_sequence, skills, turning
 from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
@@ -221,3 +221,47 @@ def test_a_spoon_kept_after_its_scoop_pours_exactly_the_spheres_it_carried(recip
     assert pour.measurements["pieces"] == scoop.measurements["spheres_carried"]
     if pour.status == "done":
         assert pour.measurements["pieces"] > 0 and pour.measurements["fraction_in_target"] >= 0.8
+
+
+FLIP_THE_PANCAKE = """//
+O311\tpancake\t1
+S86\tpartly cooked
+S65\tin\t[cooking pan]
+O412\tspatula\t1
+S16\tclean
+M32\tflip\t5:28\t5:31
+O311\tpancake\t1
+S86\tpartly cooked
+S46\tflipped
+S65\tin\t[cooking pan]
+//
+"""
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("roll, done", [(turning.FLIP_ROLL, True), (0.0, False)])
+def test_a_flip_turns_the_pancake_over_in_its_pan_and_one_that_never_rolls_it_fails(monkeypatch, roll, done):
+    monkeypatch.setattr(turning, "FLIP_ROLL", roll)  # 0: lifted and let fall back as it was
+    (step,) = simulate_task_sequence(list(parse_foon(FLIP_THE_PANCAKE).units)).steps
+    assert step.skill == "flip" and step.status == ("done" if done else "failed"), step
+    assert (step.measurements["turned_deg"] >= 150) is done
+    if not done:
+        assert "under the 150 of a flip" in step.reason
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("put_back, done", [(False, True), (True, False)])
+def test_a_peel_takes_every_strip_of_skin_off_the_banana_and_one_that_puts_them_back_fails(
+        recipes_dir, monkeypatch, put_back, done):
+    if put_back:  # each strip carried "off" to a spot on the banana's own top
+        def on_the_banana(self, task):
+            low, high = pb.getAABB(self.scene.objects[task.target].body, physicsClientId=self.scene.client)
+            return Pose(((low[0] + high[0]) / 2, (low[1] + high[1]) / 2, high[2]))
+
+        monkeypatch.setattr(executor.StepExecutor, "_free_spot", on_the_banana)
+    unit = list(read_foon(recipes_dir / "fruit_smoothie.txt").units)[0]
+    (step,) = simulate_task_sequence([unit]).steps
+    assert step.skill == "peel" and step.status == ("done" if done else "failed"), step
+    assert step.measurements["skin_pieces"] == turning.SKIN_PIECES
+    assert step.measurements["still_attached"] == 0  # the hand took every strip in both runs
+    assert (step.measurements["pieces_off"] == turning.SKIN_PIECES) is done

@@ -34,13 +34,13 @@ def test_motion_without_model_and_motion_the_kitchen_cannot_do_are_not_simulated
     egg = ObjectNode("egg", (State("whole"),))
     bowl = ObjectNode("bowl", (State("empty"),))
     knife = ObjectNode("knife", (State("clean"),))
-    crack = _unit("peel", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
+    crack = _unit("grind", [ObjectRef(egg, True), ObjectRef(bowl, False)], [ObjectRef(egg, True)])
     slice_ = _unit("slice", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
     spread = _unit("spread", [ObjectRef(knife, True), ObjectRef(bowl, False)], [ObjectRef(bowl, False)])
     staging = stage_units([crack, slice_, spread], default_library(), load_shape_table())
     reasons = [step.task.reason for step in staging.steps]
     assert all(isinstance(step.task, Unmapped) for step in staging.steps)
-    assert "No motion model for 'peel'" in reasons[0]
+    assert "No motion model for 'grind'" in reasons[0]
     assert "no rigid ingredient among the inputs to cut" in reasons[1]
     assert "nothing in the scene's 'knife' to spread" in reasons[2]  # nothing scooped onto it before
 
