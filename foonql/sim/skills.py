@@ -37,18 +37,19 @@ import math
 
 import numpy as np
 
+from foonql.motion.demonstrations import minimum_jerk
 from foonql.sim.bodies import inner_radius
 from foonql.sim.robot import Pose
 from foonql.sim.shapes import ShapeSpec
 
 __all__ = ["SIDE_GRASP", "EXACT_SKILLS", "SPRINKLE_TILT", "TOOL_ELEVATION", "BLADE_CLEARANCE", "stroke_start", "SCOOP_DEPTH", "SCOOP_SWEEP", "SCOOP_RISE", "SCOOP_EVERY", "SCOOP_MARGIN",
-           "SCOOP_RIM_CLEARANCE", "SCOOP_LEAST_TILT", "SCOOP_STEEPEST", "SCOOP_TILTS", "scoop_tilt", "rotation_matrices", "key_constraints",
+           "SPREAD_STROKES", "SPREAD_REACH", "SCOOP_RIM_CLEARANCE", "SCOOP_LEAST_TILT", "SCOOP_STEEPEST", "SCOOP_TILTS", "scoop_tilt", "rotation_matrices", "key_constraints",
            "support_height", "place_offset"]
 
 SIDE_GRASP = ("pour", "sprinkle")
 """Skills whose container is held on its side wall, the hand horizontal, so it can tilt far."""
 
-EXACT_SKILLS = ("scoop", "flip")
+EXACT_SKILLS = ("scoop", "flip", "spread")
 """Skills whose generated path is bent onto its key constraints exactly (more than the harmonics fit)."""
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
@@ -71,8 +72,12 @@ LID_CLEARANCE = 0.005
 """Metres over the rim (cover) or the table (uncover) at which a lid is let go."""
 SPREAD_TILT = math.radians(40)
 """How far (rad) a spreading spoon is tipped, open tip down, over what it spreads on (it is carried tipped back)."""
-SPREAD_HEIGHT = 0.012
-"""Height (m) of a spreading spoon's tip over the top of what it spreads on."""
+SPREAD_HEIGHT = 0.003
+"""Height (m) of a spreading spoon's open tip over the top of what it spreads on."""
+SPREAD_STROKES = 2
+"""Strokes to the far end of the target and back that a spread makes."""
+SPREAD_REACH = 0.5
+"""Fraction of the target's half length (its shorter side) a spread's strokes reach from its centre."""
 SCOOP_DEPTH = 0.001
 """Height (m) of a scoop's open tip (its bowl's leading bottom edge) over the container's base as it sweeps."""
 
@@ -196,8 +201,7 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
 
         return flip_constraints(first, moved, target, centre, base)
     if skill == "spread":
-        return _spread_constraints(first, target, centre, centre[2] + target.extent[2] + SPREAD_HEIGHT,
-                                   TOOL_ELEVATION["spread"] - SPREAD_TILT)
+        return _spread_constraints(first, moved, target, centre, centre[2] + target.extent[2])
     if skill in ("chop", "mash"):
         return _chop_constraints(first, target, centre, centre[2] + BLADE_CLEARANCE)
     goal = centre.copy()
@@ -284,29 +288,45 @@ def _chop_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
             for k, (dx, dy) in zip(lows, offsets)}
 
 
-def _spread_constraints(first: np.ndarray, target: ShapeSpec, centre: np.ndarray,
-                        height: float, theta: float) -> dict[int, dict[str, float]]:
-    """A spread's key constraints: its low strokes drawn over the target's top at ``height``, tipped to ``theta``.
+def _spread_constraints(first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, centre: np.ndarray,
+                        top: float) -> dict[int, dict[str, float]]:
+    """A spread's key constraints: down to one end of the target, tipped out, strokes across its top, up.
 
-    The samples within 1 cm of the first trajectory's lowest (after the
-    free lead-in) keep their horizontal offsets from their centroid, scaled
-    down to 40% of the target's half width, about its centre;
-    :data:`STIR_POINTS` of them are constrained, the tool's task-frame
-    theta at ``theta`` (its bowl tipped over the target so its load slides
-    out).
+    The spoon's frame (the middle of its bowl's floor) goes, by a quarter
+    of the motion, to over the target's end on the handle's side (+x) with
+    its open tip :data:`SPREAD_HEIGHT` over the target's top, tips forward
+    to :data:`SPREAD_TILT` by 40% (its load slides out over the tip onto
+    the target), strokes to the far end and back :data:`SPREAD_STROKES`
+    times across :data:`SPREAD_REACH` of the target's half length, the tip
+    dragging the paste, and lifts 6 cm by the end, tipped back again.
+    Points every :data:`SCOOP_EVERY` samples on minimum-jerk profiles; the
+    path is bent onto them exactly. The tilt is given as the task frame's
+    theta (theta = :data:`TOOL_ELEVATION` - tilt, as for a scoop).
     """
-    low = np.flatnonzero(first[:, 2] <= first[:, 2].min() + 0.01)
-    low = low[low >= len(first) * STIR_LEAD_IN]
-    if not len(low):
-        low = np.array([int(np.argmin(first[:, 2]))])
-    offsets = first[low, :2] - first[low, :2].mean(axis=0)
-    spread = float(np.hypot(offsets[:, 0], offsets[:, 1]).max())
-    half = 0.2 * min(target.extent[0], target.extent[1])
-    scale = min(1.0, half / spread) if spread > 0 else 1.0
-    picked = np.linspace(0, len(low) - 1, min(STIR_POINTS, len(low))).round().astype(int)
-    return {int(low[k]) + 1: {"x": float(centre[0] + offsets[k, 0] * scale),
-                              "y": float(centre[1] + offsets[k, 1] * scale), "z": float(height),
-                              "theta": float(theta)} for k in picked}
+    last = len(first)
+    half = _bowl(moved)[0] / 2
+    elevation = TOOL_ELEVATION["spread"]
+    reach = SPREAD_REACH * min(target.extent[0], target.extent[1]) / 2
+
+    def frame(x: float, tilt: float) -> tuple[float, float, float]:
+        return (x + half * math.cos(tilt), top + SPREAD_HEIGHT + half * math.sin(tilt), tilt)
+
+    carried = (0.0, top + 0.04, elevation)  # where the tool was lifted to, its tilt as carried (tipped back)
+    stages = [(1, carried), (last // 4, frame(reach, 0.0)), (2 * last // 5, frame(reach, SPREAD_TILT))]
+    stroke = (17 * last // 20 - 2 * last // 5) // (2 * SPREAD_STROKES)
+    for k in range(2 * SPREAD_STROKES):
+        stages.append((2 * last // 5 + (k + 1) * stroke, frame(-reach if k % 2 == 0 else reach, SPREAD_TILT)))
+    stages.append((last, (reach, top + 0.06, elevation)))
+    constraints = {}
+    for (t0, (x0, z0, r0)), (t1, (x1, z1, r1)) in zip(stages, stages[1:]):
+        for t in range(t0 + SCOOP_EVERY if t0 == 1 else t0, t1 + 1, SCOOP_EVERY):
+            share = float(minimum_jerk(np.array((t - t0) / max(t1 - t0, 1))))
+            constraints[t] = {"x": float(centre[0] + x0 + share * (x1 - x0)), "y": float(centre[1]),
+                              "z": float(z0 + share * (z1 - z0)),
+                              "theta": float(elevation - (r0 + share * (r1 - r0)))}
+    x, z, tilt = stages[-1][1]
+    constraints[last] = {"x": float(centre[0] + x), "y": float(centre[1]), "z": float(z), "theta": float(elevation - tilt)}
+    return constraints
 
 
 def scoop_tilt(target: ShapeSpec, moved: ShapeSpec, x: float, z: float, rim: float) -> float:

@@ -265,3 +265,23 @@ def test_a_peel_takes_every_strip_of_skin_off_the_banana_and_one_that_puts_them_
     assert step.measurements["skin_pieces"] == turning.SKIN_PIECES
     assert step.measurements["still_attached"] == 0  # the hand took every strip in both runs
     assert (step.measurements["pieces_off"] == turning.SKIN_PIECES) is done
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("shift, done", [(0.0, True), (0.15, False)])
+def test_jelly_scooped_is_spread_onto_the_bread_and_a_spread_beside_it_fails(recipes_dir, monkeypatch, shift, done):
+    aimed = executor.key_constraints
+
+    def beside(skill, *args, **kwargs):  # 0.15: the strokes run 15 cm beside the bread
+        keys = aimed(skill, *args, **kwargs)
+        if skill != "spread":
+            return keys
+        return {t: {d: v + (shift if d == "y" else 0.0) for d, v in pose.items()} for t, pose in keys.items()}
+
+    monkeypatch.setattr(executor, "key_constraints", beside)
+    units = list(read_foon(recipes_dir / "peanut_butter_and_jelly_sandwich.txt").units)
+    _, scoop, spread = simulate_task_sequence([units[0], units[3], units[4]]).steps
+    assert scoop.status == "done" and spread.skill == "spread", scoop
+    assert spread.status == ("done" if done else "failed"), spread
+    assert spread.measurements["spheres_carried"] == scoop.measurements["spheres_carried"]
+    assert (spread.measurements["spheres_on_target"] >= 2) is done
