@@ -48,6 +48,7 @@ from foonql.sim.outcomes import (
     check_spread,
     check_stirred,
     piece_positions,
+    pieces_inside,
     to_local,
 )
 from foonql.sim.processes import (
@@ -295,6 +296,8 @@ class StepExecutor:
             held = scene.pose(task.moved).compose(frame_in_body)
             to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
+        if task.skill in ("pour", "sprinkle") and task.moved not in self.carried:  # what the source holds now
+            self.carried[task.moved] = pieces_inside(scene, task.contents, task.moved)
         stirring = task.skill in ("stir", "mix")
         before = self._contents_in(task) if stirring else None
         cutting = task.skill in ("chop", "mash")

@@ -10,9 +10,9 @@ and on while it moves, up to 1.5 s).
   the target (within a container's inner radius, or a flat item's
   footprint), its bottom at most 8 cm over the target's support (it may lie
   on items already there), and still (under 5 cm/s);
-- pour: the fraction of the contents' pieces (spheres, or loose items) that
-  ended inside the target container; done at :data:`POUR_SUCCESS` (80%) or
-  more;
+- pour: the fraction of the contents' pieces (spheres, or loose items) in
+  the source when the pour began that ended inside the target container;
+  done at :data:`POUR_SUCCESS` (80%) or more (a source holding none fails);
 - sprinkle: the same fraction, of the pieces that left the shaker (a
   shaker tilted about 70 degrees, as demonstrated, does not empty: what
   is shaken out must land in the target), and at least
@@ -62,6 +62,7 @@ __all__ = [
     "check_spread",
     "carried_spheres",
     "piece_positions",
+    "pieces_inside",
     "inside_container",
     "to_local",
 ]
@@ -168,8 +169,9 @@ def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, so
 
     With ``released_only`` (a sprinkle) the fraction is of the pieces that
     left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
-    ``bodies`` restricts the pieces to those (what a spoon carried); none
-    fails. Without a ``source`` (an egg cracked) every piece counts as released.
+    ``bodies`` restricts the pieces to those (what a spoon carried, or what
+    the source held when the pour began: pieces an earlier step spilled
+    are that step's loss, not this pour's); none fails. Without a ``source`` (an egg cracked) every piece counts as released.
     """
     if bodies is not None and not bodies:
         return Outcome(False, {"fraction_in_target": 0.0, "pieces": 0, "in_target": 0, "left_in_source": 0},
@@ -187,6 +189,15 @@ def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, so
         return Outcome(False, figures, f"fewer than {MIN_SPRINKLED} pieces landed in the target")
     return Outcome.judged(fraction >= POUR_SUCCESS, figures,
                           f"under {POUR_SUCCESS:.0%} of the pieces landed in the target")
+
+
+def pieces_inside(scene: KitchenScene, contents: tuple[str, ...], holder: str) -> tuple[int, ...]:
+    """The bodies of ``contents`` (spheres, loose items) inside container ``holder`` now (within 2 cm over its rim)."""
+    bodies = [body for name in contents for body in scene.bodies(name)]
+    if not bodies or not scene.objects[holder].spec.is_container:
+        return tuple(bodies)
+    points = np.array([pb.getBasePositionAndOrientation(body, physicsClientId=scene.client)[0] for body in bodies])
+    return tuple(body for body, inside in zip(bodies, inside_container(scene, holder, points, 0.02)) if inside)
 
 
 def piece_positions(scene: KitchenScene, contents: tuple[str, ...]) -> np.ndarray:

@@ -53,6 +53,10 @@ EXACT_SKILLS = ("scoop", "flip", "spread")
 """Skills whose generated path is bent onto its key constraints exactly (more than the harmonics fit)."""
 _DEGREES = ("x", "y", "z")
 POUR_TILT_FRACTION = 0.7
+POUR_LIP_MARGIN = 0.008
+"""Metres inside the target's opening a pour's lip is kept at its largest tilt (see :func:`key_constraints`)."""
+POUR_THROW = 0.2
+"""How far (as a share of the source's height) what leaves a tipped source's lip is thrown on towards the target."""
 LIP_CLEARANCE = {"pour": 0.03, "sprinkle": 0.01}
 SPRINKLE_TILT = 1.9
 """The shaker's tilt (rad, past horizontal) while it shakes: the demonstrations' 1.2 rad keeps an open shaker's grains in."""
@@ -226,6 +230,13 @@ def key_constraints(skill: str, first: np.ndarray, moved: ShapeSpec, target: Sha
     xy = first[at, :2] + goal[:2] - _key_point(skill, first, at, moved)[:2]
     constraints = {at + 1: dict(zip(_DEGREES[:2], xy.tolist()))}
     constraints.setdefault(t + 1, {})["z"] = float(shifted[2])
+    if skill == "pour":
+        drift = _key_point(skill, first, t, moved)[:2] - _key_point(skill, first, at, moved)[:2]
+        inside = max(0.0, inner_radius(target) - POUR_LIP_MARGIN) + POUR_THROW * moved.extent[2]
+        if float(np.hypot(*drift)) > inside:  # a wide source's lip swings back past the opening as it tips on
+            kept = goal[:2] + drift * inside / float(np.hypot(*drift))
+            constraints[t + 1].update(zip(_DEGREES[:2], (first[t, :2] + kept - _key_point(skill, first, t,
+                                                                                          moved)[:2]).tolist()))
     if skill == "sprinkle":  # the shaker held tilted, its lip over the target's centre all the while
         held = np.flatnonzero(first[:, 4] >= 0.9 * SPRINKLE_TILT)
         for k in (int(held[0]), int(held[-1])):
