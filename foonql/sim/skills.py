@@ -97,8 +97,15 @@ SCOOP_EVERY = 10
 """A scoop's path is constrained every this many samples (its tilt must hold between them)."""
 SCOOP_MARGIN = 0.002
 """Metres a scoop's sweep keeps the bowl's ends from the container's walls."""
-SCOOP_RIM_CLEARANCE = 0.0
-"""Metres a scooping spoon's handle keeps over the container's near rim (0: it may graze it)."""
+SCOOP_RIM_CLEARANCE = -0.02
+"""Metres a scooping spoon's handle line keeps over the container's near rim, reckoned at the rim's inner edge.
+
+Negative: the line from the top of the bowl's back wall may pass 2 cm
+under that edge, as a spoon's neck rests on a jar's rim; the handle,
+narrower than the bowl, rising and 4 mm under that line, then grazes the
+wall's top (measured: a jar moved 1.5-4.6 mm and a bowl 7 mm during a scoop,
+against about 10 mm with the line clear of the edge).
+"""
 SCOOP_LEAST_TILT = math.radians(5)
 """The least tilt (rad, open tip down) of a spoon's bowl in the container: its leading edge goes under the pieces."""
 SCOOP_STEEPEST = math.radians(60)
