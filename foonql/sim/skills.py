@@ -395,7 +395,7 @@ def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, c
     side of the first trajectory's lowest one: a wide bowl is swept further
     than a jar), pushing what it meets against the far wall and onto its
     floor; it then rises up that wall (:data:`SCOOP_RISE` samples), whose
-    face holds the load on the floor behind the open tip, until the floor
+    face holds the load on the floor behind the open tip, until the tip
     is level with the rim, goes over it tipped back by :data:`SCOOP_TILTS`
     [1] and ends 12 cm over the rim at the centre. All along, the bowl is
     tipped (open tip down) just enough for its straight handle to clear the
@@ -410,7 +410,7 @@ def _scoop_constraints(first: np.ndarray, moved: ShapeSpec, target: ShapeSpec, c
     elevation = TOOL_ELEVATION["scoop"]
     inner = inner_radius(target)
     floor = float(base + SCOOP_DEPTH)
-    top = rim + SCOOP_RIM_CLEARANCE - height
+    top = rim  # the floor's leading edge level with the rim: the far wall holds the load to there
     last = len(first)
     enter = max(2, low - SCOOP_SWEEP)
     wall = min(last - 3 * SCOOP_EVERY, low + SCOOP_SWEEP)
