@@ -127,6 +127,8 @@ class StepExecutor:
         """The tool the hand kept after a scoop for the next step, and where it lay on the table."""
         self.carried: dict[str, tuple[int, ...]] = {}
         """The spheres each spoon took in its last scoop (what a pour from it pours)."""
+        self.held_before: tuple[int, ...] | None = None
+        """The pieces a pour's or sprinkle's source held when its step began (what it is measured over)."""
         self.planned: list[tuple[float, float, float]] = []
         self.reached: list[tuple[float, float, float]] = []
 
@@ -271,6 +273,8 @@ class StepExecutor:
         moved = scene.objects[task.moved]
         body_pose = scene.pose(task.moved)
         kept, self.kept = self.kept, None
+        self.held_before = pieces_inside(scene, task.contents, task.moved) \
+            if task.skill in ("pour", "sprinkle") and task.moved not in self.carried else None
         holding = kept is not None and kept[0] == task.moved and arm.held == moved.body
         if holding:
             body_pose = kept[1]  # it goes back where it lay before the scoop
@@ -296,8 +300,6 @@ class StepExecutor:
             held = scene.pose(task.moved).compose(frame_in_body)
             to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
-        if task.skill in ("pour", "sprinkle") and task.moved not in self.carried:  # what the source holds now
-            self.carried[task.moved] = pieces_inside(scene, task.contents, task.moved)
         stirring = task.skill in ("stir", "mix")
         before = self._contents_in(task) if stirring else None
         cutting = task.skill in ("chop", "mash")
@@ -408,8 +410,8 @@ class StepExecutor:
             outcome = check_stirred(scene, task.target, tips, before, self._contents_in(task))
         else:
             scene.settle(0.6)
-            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle",
-                                   self.carried.pop(task.moved, None))
+            bodies = self.carried.pop(task.moved) if task.moved in self.carried else self.held_before
+            outcome = check_poured(scene, task.contents, task.target, task.moved, task.skill == "sprinkle", bodies)
             mix_temperature(scene, task.moved, task.target, int(outcome.measurements.get("in_target", 0)))
         self._transit(put_back)
         self._let_go()

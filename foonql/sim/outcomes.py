@@ -11,7 +11,7 @@ and on while it moves, up to 1.5 s).
   footprint), its bottom at most 8 cm over the target's support (it may lie
   on items already there), and still (under 5 cm/s);
 - pour: the fraction of the contents' pieces (spheres, or loose items) in
-  the source when the pour began that ended inside the target container;
+  the source when the step began that ended inside the target container;
   done at :data:`POUR_SUCCESS` (80%) or more (a source holding none fails);
 - sprinkle: the same fraction, of the pieces that left the shaker (a
   shaker tilted about 70 degrees, as demonstrated, does not empty: what
@@ -170,8 +170,8 @@ def check_poured(scene: KitchenScene, contents: tuple[str, ...], target: str, so
     With ``released_only`` (a sprinkle) the fraction is of the pieces that
     left ``source``, and at least :data:`MIN_SPRINKLED` must be in the target.
     ``bodies`` restricts the pieces to those (what a spoon carried, or what
-    the source held when the pour began: pieces an earlier step spilled
-    are that step's loss, not this pour's); none fails. Without a ``source`` (an egg cracked) every piece counts as released.
+    the source held when the pour's step began, before the grasp: pieces an
+    earlier step spilled are that step's loss, not this pour's); none fails. Without a ``source`` (an egg cracked) every piece counts as released.
     """
     if bodies is not None and not bodies:
         return Outcome(False, {"fraction_in_target": 0.0, "pieces": 0, "in_target": 0, "left_in_source": 0},

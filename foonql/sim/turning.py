@@ -161,7 +161,7 @@ def add_skin(scene: KitchenScene, name: str) -> dict[str, int]:
 
 
 def peel_skin(executor: StepExecutor, staged: StagedStep, task: SceneTask) -> StepResult:
-    """Peel ``task.target``: make its skin (:func:`add_skin`), then take each strip off as a lid is taken off.
+    """Peel ``task.moved`` (an object in pieces: its first piece): make its skin (:func:`add_skin`), take each strip off.
 
     A strip's constraint is removed when the hand takes it (the skin gives
     way to the grip, not before). Returns the step's result: done when
@@ -170,9 +170,9 @@ def peel_skin(executor: StepExecutor, staged: StagedStep, task: SceneTask) -> St
     """
     from foonql.sim.report import StepResult
 
-    scene, arm = executor.scene, executor.arm
-    start, where = scene.sim_time, np.array(scene.pose(task.target).position)
-    held = add_skin(scene, task.target)
+    scene, arm, peeled = executor.scene, executor.arm, task.moved
+    start, where = scene.sim_time, np.array(scene.pose(peeled).position)
+    held = add_skin(scene, peeled)
     by_body = {scene.objects[strip].body: strip for strip in held}
     grasp = arm.grasp
 
@@ -183,11 +183,11 @@ def peel_skin(executor: StepExecutor, staged: StagedStep, task: SceneTask) -> St
 
     arm.grasp = pulled
     try:
-        results = [executor.run(replace(staged, task=replace(task, skill="uncover", moved=strip)))
+        results = [executor.run(replace(staged, task=replace(task, skill="uncover", moved=strip, target=peeled)))
                    for strip in list(held)]
     finally:
         del arm.grasp
-    moved = float(np.linalg.norm(np.array(scene.pose(task.target).position) - where))
+    moved = float(np.linalg.norm(np.array(scene.pose(peeled).position) - where))
     off = sum(result.status == "done" for result in results)
     figures = {"skin_pieces": len(results), "pieces_off": off, "still_attached": len(held),
                "object_moved_m": round(moved, 4),
