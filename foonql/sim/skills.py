@@ -14,19 +14,28 @@ constraint only:
   to) is above the target's centre when the tilt reaches
   :data:`POUR_TILT_FRACTION` of its largest value (x, y), and 3 cm over
   the target's rim (pour) or 2 cm under it, inside its opening (sprinkle:
-  the shaken-out pieces then fall in) at the largest tilt (z);
+  the shaken-out pieces then fall in) at the largest tilt (z); a wide
+  source's lip, which swings back past the target's opening as it tips
+  on, is held within it at the largest tilt (:data:`POUR_LIP_MARGIN`,
+  :data:`POUR_THROW`);
 - stir, mix: the centroid of the dwell (the samples within 1 cm of the
   lowest height) goes to the container's centre, 2.5 cm over its base, and
   the path below the rim is kept inside the opening: nine of its samples
   are constrained, their horizontal offsets scaled to fit;
 - scoop: the spoon's open tip follows the container's shape: down on the
   handle's side, along the base :data:`SCOOP_DEPTH` over it to the far
-  wall, up that wall until its floor is level with the rim, out tipped
-  back (:data:`SCOOP_TILTS`); tipped all the while just enough that its
-  straight handle clears the near rim (:func:`scoop_tilt`), points every
-  :data:`SCOOP_EVERY` samples constrained.
+  wall, up that wall until it is level with the rim, out tipped back
+  (:data:`SCOOP_TILTS`); tipped all the while just enough that its
+  straight handle passes the near rim (:func:`scoop_tilt`), points every
+  :data:`SCOOP_EVERY` samples constrained;
+- spread: down to the target's end, tipped out (:data:`SPREAD_TILT`), two
+  strokes across its top and back, up; flip (:mod:`foonql.sim.turning`):
+  lifted, rolled half way round over the target, let fall face down.
 
-The second generation adds, at t*, the start trajectory's position there
+Skills of :data:`EXACT_SKILLS` take the model's own path (generated from
+the start constraint only) bent exactly onto their many key points.
+
+For the others the second generation adds, at t*, the start trajectory's position there
 shifted by the gap between where its key point was and where it must be;
 angles stay as the model generates them.
 """
