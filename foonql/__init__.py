@@ -21,24 +21,27 @@ Object-Oriented Network for Manipulation Learning", IROS 2016.
 
 from __future__ import annotations
 
-import importlib
+from foonql.lazy import lazy_exports
 
 # Where each public name lives; grouped by layer, along the data flow. The CLI and the TUI
 # import only these names (tests/test_layers.py checks it).
 _LAYERS = {
     "foonql.model": ("ObjectNode", "State", "MotionNode", "ObjectRef", "FunctionalUnit", "FoonNetwork",
-                     "Subgraph", "TaskTree", "normalize_label"),
+                     "Subgraph", "TaskTree", "normalize_label", "DerivedUnit", "ItemSubstitution", "Substitution"),
     "foonql.formats": ("read_foon", "write_foon", "generate_foon", "validate_foon", "check_foon",
                        "iter_foon_files", "read_subgraph", "read_kitchen", "read_cost_table", "read_text"),
     "foonql.formats.pddl": ("pddl_for_goal", "write_pddl"),
     "foonql.rdf": ("KnowledgeBase", "MergeReport"),
     "foonql.rdf.validate": ("validate_kb",),
-    "foonql.kb": ("open_kb", "default_kb", "load", "stats", "export", "export_text", "dataset_dir",
+    "foonql.kb": ("open_kb", "open_dataset", "default_kb", "load", "stats", "export", "export_text", "dataset_dir",
                   "write_dataset_dump"),
     "foonql.normalize": ("build_label_index", "read_aliases", "read_inputs", "read_index", "normalize_files",
                          "find_duplicates", "generate_proposals", "open_wordnet", "LabelIndex",
-                         "DuplicateReport", "INDEX_FILE", "RECORDS_FILE"),
-    "foonql.algorithms": ("build_index", "default_kitchen", "RetrievalIndex", "retrieve_task_tree"),
+                         "DuplicateReport", "INDEX_FILE", "RECORDS_FILE", "Similarity", "read_senses", "packaged_senses",
+                         "similarity", "chosen_synset"),
+    "foonql.normalize.categories": ("Categories", "categories_for", "read_categories", "write_categories"),
+    "foonql.algorithms": ("build_index", "default_kitchen", "RetrievalIndex", "retrieve_task_tree",
+                          "compress_network", "GeneralisedRetriever", "GeneralisedTree"),
     "foonql.analysis": ("centrality", "frequency", "composite_counts", "projection", "sparse_projection",
                         "projection_summary", "write_projection",
                         "plot_centrality", "plot_frequency", "draw_units", "select_units", "CentralityRow"),
@@ -54,19 +57,6 @@ _LAYERS = {
                      "tokenize", "is_keyword", "step_command", "StatementResult", "MakeResult", "SimulateResult",
                      "StatsResult"),
     "foonql.query.resolve": ("Vocabulary",),
+    "foonql.query.statements.expand": ("expand_kb",),
 }
-_HOMES = {name: module for module, names in _LAYERS.items() for name in names}
-
-__all__ = list(_HOMES)
-
-
-def __getattr__(name: str):
-    if name not in _HOMES:
-        raise AttributeError(f"module 'foonql' has no attribute {name!r}")
-    value = getattr(importlib.import_module(_HOMES[name]), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(__all__)
+__getattr__, __dir__, __all__ = lazy_exports(__name__, _LAYERS)

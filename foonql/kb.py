@@ -21,7 +21,7 @@ from foonql.formats import (
     iter_foon_files,
     read_subgraph,
 )
-from foonql.model import FoonNetwork, Subgraph
+from foonql.model import SourceFile, Subgraph
 from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
@@ -78,12 +78,16 @@ def open_kb(spec: str | os.PathLike | None = None, *, create: bool = True, wait:
     return open_dataset(name) if name else open_store(spec, create=create, wait=wait, timeout=timeout)
 
 
-def open_dataset(name: str) -> KnowledgeBase:
-    """The packaged dataset ``name`` merged, read-only in memory, loaded in bulk from its dump."""
+def open_dataset(name: str, *, writable: bool = False) -> KnowledgeBase:
+    """The packaged dataset ``name`` merged in memory, loaded in bulk from its dump.
+
+    It is read-only unless ``writable``: then it is a copy of the session's own,
+    which ``LOAD`` and ``EXPAND`` may change (nothing is written back).
+    """
     dump = data_path(DATASETS, f"{dataset_dir(name).name}.nt.gz")
     kb = open_store()
     kb.load_ntriples(gzip.decompress(dump.read_bytes()))
-    kb.location, kb.read_only = name, True
+    kb.location, kb.read_only = name, not writable
     return kb
 
 
@@ -135,24 +139,49 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
         for path in progress(files, len(files), "loading", enabled=show_progress):
             digest = content_digest(path.read_bytes())
             subgraph = read_subgraph(path)
+            own = frozenset({subgraph.name})
             name = name_of(subgraph.name, digest)
-            named = frozenset({name})
-            readings[name] = (SourceInfo(subgraph.videos, len(subgraph.units), digest,
-                                         str(source_iri(subgraph.name, digest))),
-                              [unit if unit.sources == named else unit.with_sources(named) for unit in subgraph.units])
+            declared: dict[str, SourceInfo] = {}
+            renamed = _declared_sources(subgraph, name_of, declared)
+            own_units = sum(unit.sources == own for unit in subgraph.units)
+            if own_units or not subgraph.units:  # a file whose every unit names its sources is none itself
+                declared[name] = SourceInfo(subgraph.videos, own_units, digest, str(source_iri(subgraph.name, digest)))
+            for source, info in declared.items():
+                readings.setdefault(source, (info, []))
+            for unit in subgraph.units:  # a unit is read, as it stands, in each source it names
+                for source in (name,) if unit.sources == own else sorted({renamed[item] for item in unit.sources}):
+                    readings[source][1].append(unit)
             size += len(subgraph.units)
             if size >= LOAD_CHUNK:
                 yield readings
                 readings, size = {}, 0
         for path in rdf_files:
-            network, rdf_sources = read_rdf(path)
-            for name in (*rdf_sources, *sorted(network.sources())):
-                readings.setdefault(name, (rdf_sources.get(name, SourceInfo()), []))[1].extend(
-                    unit for unit in network if name in unit.sources)
+            for name, (info, units) in read_rdf(path).items():
+                readings.setdefault(name, (info, []))[1].extend(units)
         yield readings
 
     with kb.writing():  # a shared folder store is held from the merge's first check to its last insert
         return merge_stream(kb, chunks())
+
+
+def _declared_sources(subgraph: Subgraph, name_of, sources: dict[str, SourceInfo]) -> dict[str, str]:
+    """Note in ``sources`` the files an exported network names as its units' sources; return their names in the store.
+
+    A unit whose ``sources`` are not just its file (a ``# Read from:`` line, a
+    JSON unit's ``sources``) keeps them; a source file of the export keeps
+    its videos, units read and identity (name and content digest).
+    """
+    files = {file.name: file for file in subgraph.source_files}
+    for unit in subgraph.units:
+        if unit.sources != {subgraph.name}:
+            for source in unit.sources:
+                files.setdefault(source, SourceFile(source))
+    renamed = {}
+    for file in files.values():
+        renamed[file.name] = name = name_of(file.name, file.digest) if file.digest else file.name
+        sources.setdefault(name, SourceInfo(file.videos, file.units_read, file.digest,
+                                            str(source_iri(file.name, file.digest)) if file.digest else None))
+    return renamed
 
 
 def default_kb() -> KnowledgeBase:
@@ -163,10 +192,15 @@ def default_kb() -> KnowledgeBase:
 
 
 def stats(kb: KnowledgeBase) -> dict[str, int]:
-    """Counts of the knowledge base, by SPARQL counts in the store (no network read back)."""
+    """Counts of the knowledge base, by SPARQL counts in the store (no network read back).
+
+    Units and object nodes are the annotated ones; ``derived_units`` counts the
+    units made by expansion apart, ``expansions`` the expansions that made them.
+    """
     units, nodes, object_labels, motion_types, edges = kb.named_select("stats")[0]
     level2 = {(kind, frozenset((states or "").split())) for kind, states in kb.named_select("stats_level2")}
     files = kb.source_files()
+    derived_units, expansions = kb.named_select("stats_derived")[0]
     return {
         "units_read": sum(count or 0 for count, _ in files.values()),
         "units": units,
@@ -177,6 +211,8 @@ def stats(kb: KnowledgeBase) -> dict[str, int]:
         "motion_types": motion_types,
         "edges": edges,
         "sources": len(files),
+        "derived_units": derived_units,
+        "expansions": expansions,
         "triples": kb.triple_count(),
     }
 
@@ -185,9 +221,25 @@ def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
     """Write the knowledge base to ``path`` as turtle, ntriples, jsonld, foon (text), json or foon-json.
 
     ``foon-json`` is the reference FOON tools' JSON (:mod:`foonql.formats.fga_json`).
+    The FOON text and foonql JSON keep each unit's sources and each source's videos, units read
+    and identity, so that loading the export gives the same provenance; ``foon-json`` has no place for them.
     The file holds what :func:`export_text` gives, UTF-8 with LF line ends.
     """
     Path(path).write_text(export_text(kb, fmt), encoding="utf-8", newline="\n")
+
+
+def _exported_network(kb: KnowledgeBase) -> Subgraph:
+    """The whole network as one nameless subgraph naming its source files (videos, units read, identity).
+
+    Its units are the readings (:meth:`KnowledgeBase.readings`): a unit read
+    in two files comes twice, each time as read there, under that file's
+    name and at its place among that file's units, so loading the export
+    gives each reading back as it was, place (``foon:sequence``) included.
+    """
+    identities = kb.source_identities()
+    files = tuple(SourceFile(name, videos, count, identities.get(name, (None, None))[1])
+                  for name, (count, videos) in sorted(kb.source_files().items()))
+    return Subgraph("", tuple(kb.readings()), source_files=files)
 
 
 def export_text(kb: KnowledgeBase, fmt: str) -> str:
@@ -195,9 +247,9 @@ def export_text(kb: KnowledgeBase, fmt: str) -> str:
     if fmt in RDF_FORMATS:
         return rdf_text(kb, fmt)
     if fmt == "foon":
-        return "".join(line + "\n" for line in generate_foon(kb.network()))
+        return "".join(line + "\n" for line in generate_foon(_exported_network(kb)))
     if fmt == "json":
-        return generate_foon_json(kb.network())
+        return generate_foon_json(_exported_network(kb))
     if fmt == "foon-json":
         return generate_fga_json(kb.network())
     raise ValueError(f"Expected an export format among {', '.join(EXPORT_FORMATS)}, got {fmt!r}.")

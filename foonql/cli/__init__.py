@@ -14,7 +14,7 @@ import sys
 import traceback
 import warnings
 
-from foonql.errors import FoonqlError
+from foonql.errors import FoonqlError, shorten_values
 
 __all__ = ["main", "build_parser"]
 
@@ -25,6 +25,8 @@ COMMAND_MODULES = (
     "foonql.cli._analyse",
     "foonql.cli._draw",
     "foonql.cli._normalize",
+    "foonql.cli._expand",
+    "foonql.cli._generalise",
     "foonql.cli._run",
     "foonql.cli._test",
     "foonql.cli._simulate",
@@ -38,14 +40,23 @@ COMMAND_HOMES = {
     "load": "foonql.cli._load", "stats": "foonql.cli._load", "export": "foonql.cli._load",
     "validate": "foonql.cli._load", "datasets": "foonql.cli._load", "check": "foonql.cli._check", "motion": "foonql.cli._motion",
     "analyse": "foonql.cli._analyse", "analyze": "foonql.cli._analyse", "draw": "foonql.cli._draw",
-    "normalize": "foonql.cli._normalize", "duplicates": "foonql.cli._normalize", "run": "foonql.cli._run",
+    "normalize": "foonql.cli._normalize", "duplicates": "foonql.cli._normalize",
+    "expand": "foonql.cli._expand", "senses": "foonql.cli._expand",
+    "generalise": "foonql.cli._generalise", "generalize": "foonql.cli._generalise", "run": "foonql.cli._run",
     "test": "foonql.cli._test", "simulate": "foonql.cli._simulate", "tui": "foonql.cli._tui",
 }
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse whose usage errors shorten long values, as foonql's errors do (subcommands are of it too)."""
+
+    def error(self, message: str):
+        super().error(shorten_values(message))
+
+
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The parser of ``command``, or of every subcommand when it is None or unknown."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="foonql",
         description="FOON knowledge base, query language, retrieval, motions and simulation.",
     )
@@ -67,7 +78,7 @@ DEBUG_ENV = "FOONQL_DEBUG"
 
 def show_warning(message, category, filename, lineno, file=None, line=None) -> None:
     """Print a Python warning as one plain line, ``warning: ...``, without its source line."""
-    print(f"warning: {message}", file=sys.stderr if file is None else file)
+    print(f"warning: {shorten_values(str(message))}", file=sys.stderr if file is None else file)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -92,10 +103,10 @@ def main(argv: list[str] | None = None) -> int:
             return 130
         except OSError as error:
             where = f"{error.filename}: " if error.filename else ""
-            print(f"foonql: {where}{error.strerror or error}", file=sys.stderr)
+            print(f"foonql: {shorten_values(f'{where}{error.strerror or error}')}", file=sys.stderr)
         except Exception as error:  # a bug: say so in one line, keep the traceback for FOONQL_DEBUG
             if os.environ.get(DEBUG_ENV):
                 traceback.print_exc()
-            print(f"foonql: internal error ({type(error).__name__}: {error}); "
-                  f"set {DEBUG_ENV}=1 to see where, and please report it", file=sys.stderr)
+            print(shorten_values(f"foonql: internal error ({type(error).__name__}: {error}); "
+                                 f"set {DEBUG_ENV}=1 to see where, and please report it"), file=sys.stderr)
         return 1

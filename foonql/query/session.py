@@ -21,9 +21,9 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from foonql.kb import default_kb
-from foonql.motion import default_library
 from foonql.query.compile import compile
 from foonql.query.context import Runtime
 from foonql.query.execute import execute
@@ -31,6 +31,9 @@ from foonql.query.parse import parse_query
 from foonql.query.results import StatementResult
 from foonql.query.views import StoreViews
 from foonql.rdf import KnowledgeBase
+
+if TYPE_CHECKING:
+    from foonql.normalize.categories import Categories
 
 __all__ = ["Session", "StatementResult"]
 
@@ -68,6 +71,13 @@ class Session:
         Let the paths a script reads and writes resolve anywhere; when False
         (``foonql run`` and ``foonql test`` without ``--allow-paths``) they must
         resolve inside ``base_dir``, ``output_dir`` or the current folder.
+    senses : path, optional
+        A senses file (:mod:`foonql.normalize.similarity`): the WordNet sense of
+        each object label that ``EXPAND`` and ``ALLOW SUBSTITUTES`` compare.
+    categories : path or Categories, optional
+        FOON-GEN's object categories for ``MAKE ... WITH GENERALISATION`` (a
+        categories file, read here); None derives them from WordNet (by the
+        senses of ``senses``, when given).
 
     Whatever these say, no output overwrites the script (the source of
     :meth:`iter_run`, when it names a file) or a file the session has read.
@@ -78,10 +88,22 @@ class Session:
                  output_dir: str | os.PathLike | None = None,
                  frames_dir: str | os.PathLike | None = None,
                  sim_progress: Callable[[int, int, object], None] | None = None,
-                 allow_service: bool = False, allow_paths: bool = True):
+                 allow_service: bool = False, allow_paths: bool = True,
+                 senses: str | os.PathLike | None = None,
+                 categories: str | os.PathLike | Categories | None = None):
         embedded = kb is None
+        similarity = None
+        if senses is not None:
+            from foonql.normalize import Similarity, open_wordnet, read_senses
+
+            similarity = Similarity(open_wordnet(), read_senses(senses))
         self.kb = default_kb() if kb is None else kb
-        self.runtime = Runtime(self.kb, StoreViews(self.kb), default_library(), writable=writable,
+        if categories is not None:
+            from foonql.normalize.categories import Categories, read_categories
+
+            if not isinstance(categories, Categories):
+                categories = read_categories(categories)
+        self.runtime = Runtime(self.kb, StoreViews(self.kb, similarity, categories), writable=writable,
                                guarded=guard_store and self.kb.location != "memory", base_dir=base_dir,
                                output_dir=output_dir, frames_dir=frames_dir, sim_progress=sim_progress,
                                embedded=embedded, allow_service=allow_service, allow_paths=allow_paths)

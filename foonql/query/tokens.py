@@ -44,6 +44,7 @@ __all__ = [
     "STATEMENT_KEYWORDS",
     "CLAUSE_KEYWORDS",
     "MAKE_STRATEGIES",
+    "MAKE_NETWORKS",
     "CENTRALITY_MEASURES",
     "EXPORT_WORDS",
     "LABEL_KINDS",
@@ -104,19 +105,23 @@ _TOKEN = re.compile(
 
 STATEMENT_KEYWORDS = (
     "LOAD", "KITCHEN", "COSTS", "MAKE", "SIMULATE", "SHOW", "CENTRALITY", "FREQUENCY",
-    "PROJECTION", "EXPORT", "STATS", "SPARQL", "GENERATE", "ASSERT",
+    "PROJECTION", "EXPORT", "STATS", "SPARQL", "GENERATE", "ASSERT", "EXPAND",
 )
 """The words a statement starts with."""
 
 CLAUSE_KEYWORDS = (
-    "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOR", "FOUND", "FRAMES", "FROM", "GIVEN", "HAS", "LAMBDA",
-    "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PDDL", "PLOT", "RATE", "SEED",
-    "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE",
+    "ABOVE", "ALLOW", "AT", "AVOIDS", "BOTTOM", "BY", "DATASET", "FOR", "FOUND", "FRAMES", "FROM", "GIVEN",
+    "HAS", "LAMBDA", "LEVEL", "LIMIT", "MOTION", "NOT", "OBJECT", "OBJECTS", "OF", "PDDL", "PLOT", "RATE",
+    "SEED", "SOURCES", "SUBSTITUTES", "SUCCESS", "TO", "TOP", "UNITS", "USES", "USING", "WHERE", "WITH",
 )
 """The words inside statements."""
 
 MAKE_STRATEGIES = ("paper", "optimal")
 """Retrieval strategies of ``MAKE ... USING`` (of :data:`foonql.algorithms.STRATEGIES`)."""
+
+MAKE_NETWORKS = ("expansion", "generalisation", "generalization")
+"""What ``MAKE ... WITH`` retrieves over besides the annotated units: ``expansion``, the derived
+units too; ``generalisation`` (either spelling), FOON-GEN's network compressed by object categories."""
 
 EXPORT_WORDS = tuple(fmt for fmt in EXPORT_FORMATS if fmt.isalpha())
 """The export formats ``EXPORT`` names (those written as one word; ``foon-json`` is the CLI's)."""
@@ -145,7 +150,7 @@ MEASURES = ("steps", "count", "cost")
 COMPARISONS = ("=", "!=", "<", "<=", ">", ">=")
 """The comparison operators of ``ASSERT``."""
 
-_VALUE_WORDS = (MAKE_STRATEGIES + CENTRALITY_MEASURES + EXPORT_WORDS + LABEL_KINDS + UNIT_FIELDS
+_VALUE_WORDS = (MAKE_STRATEGIES + MAKE_NETWORKS + CENTRALITY_MEASURES + EXPORT_WORDS + LABEL_KINDS + UNIT_FIELDS
                 + LABEL_FIELDS + SIDES + MEASURES + LOGIC_WORDS + MATCH_OPERATORS[1:])
 
 KEYWORDS = frozenset(STATEMENT_KEYWORDS + CLAUSE_KEYWORDS + tuple(w.upper() for w in _VALUE_WORDS))
@@ -238,11 +243,21 @@ def decode_string(raw: str) -> str:
     if "\\" not in raw:
         return raw[1:-1]
     try:
-        return json.loads(raw, strict=False)
+        value = json.loads(raw, strict=False)
     except json.JSONDecodeError as error:
         start = error.pos - 1 if error.msg.startswith("Invalid \\u") else error.pos
         bad = raw[start:start + (6 if raw[start + 1] == "u" else 2)]
         raise TokenError(f"invalid escape `{bad}` in a string", start) from None
+    if _SURROGATE.search(value):  # a \\u escape of half a pair: no file or store can hold it
+        half = next(match for match in _SURROGATE_ESCAPES.finditer(raw) if len(match.group()) == 6)
+        raise TokenError(f"`{half.group()}` is half a surrogate pair, not a character", half.start())
+    return value
+
+
+_SURROGATE = re.compile(r"[\ud800-\udfff]")
+_SURROGATE_ESCAPES = re.compile(r"\\u[dD][89abAB][0-9a-fA-F]{2}(?:\\u[dD][c-fC-F][0-9a-fA-F]{2})?"
+                                r"|\\u[dD][c-fC-F][0-9a-fA-F]{2}")
+"""``\\u`` escapes of surrogates: a pair (12 characters) or half of one (6)."""
 
 
 # Characters that str.splitlines() takes as line breaks although JSON leaves them raw.

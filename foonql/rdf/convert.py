@@ -19,7 +19,7 @@ import pyoxigraph
 from rdflib import Literal
 from rdflib.namespace import RDFS
 
-from foonql.model import FoonNetwork, FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State
+from foonql.model import DerivedUnit, FoonNetwork, FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State
 from foonql.rdf.iris import (
     motion_type_iri,
     reading_key,
@@ -33,6 +33,8 @@ from foonql.rdf.namespace import FOON, FOONID, PROV
 __all__ = [
     "BASE",
     "unit_lines",
+    "derived_unit_lines",
+    "expansion_lines",
     "node_lines",
     "type_lines",
     "source_lines",
@@ -40,7 +42,11 @@ __all__ = [
     "label_numbers",
     "nodes_from_rows",
     "network_from_rows",
+    "readings_from_rows",
     "network_from_triples",
+    "rows_from_triples",
+    "NETWORK_PREDICATES",
+    "NETWORK_CLASSES",
 ]
 
 BASE = f"BASE <{FOONID}>\n"
@@ -63,7 +69,7 @@ def _is_iri(video: str) -> bool:
 _SHORT = ((str(FOON._NS), "foon:"), (str(PROV), "prov:"), (str(RDFS), "rdfs:"))
 
 
-@lru_cache(maxsize=None)
+@lru_cache(maxsize=4096)  # bounded: the IRIs outside foonql's base include every video a file names
 def _vocabulary(iri: str) -> str:
     for namespace, prefix in _SHORT:
         if iri.startswith(namespace):
@@ -184,6 +190,25 @@ def reading_lines(unit: FunctionalUnit, iri: str, source_iri: str, sequence: int
     return lines
 
 
+def derived_unit_lines(derived: DerivedUnit, iri: str, original_iri: str, activity: str) -> list[str]:
+    """Statements of one derived unit: its class, what it came from, its substitution."""
+    substitution = derived.substitution
+    ref = _i(iri)
+    node = f"{ref[:-1]}/substitution>"
+    return [f"{ref} a foon:DerivedUnit ; prov:wasDerivedFrom {_i(original_iri)} ; "
+            f"prov:wasGeneratedBy {_i(activity)} ; foon:substitution {node} .",
+            f"{node} a foon:Substitution ; foon:original {_i(object_type_iri(substitution.original))} ; "
+            f"foon:substitute {_i(object_type_iri(substitution.substitute))} ; "
+            f"foon:similarity {Literal(float(substitution.score)).n3()} ; "
+            f"foon:similarityMeasure {_lit(substitution.measure)} ."]
+
+
+def expansion_lines(iri: str, measure: str, threshold: float) -> list[str]:
+    """The statement of one expansion activity: its similarity measure and threshold."""
+    return [f"{_i(iri)} a foon:Expansion ; foon:threshold {Literal(float(threshold)).n3()} ; "
+            f"foon:similarityMeasure {_lit(measure)} ."]
+
+
 def _intervals_text(intervals: tuple) -> str:
     return ",".join(f"{start or ''}-{end or ''}" for start, end in intervals)
 
@@ -267,31 +292,54 @@ def network_from_rows(units, occurrences, nodes, states, ingredients, sources, l
     in that order too, so the network is the same whatever order its files
     were loaded in.
     """
-    numbers = label_numbers(labels)
-    object_nodes = nodes_from_rows(nodes, states, ingredients, numbers)
     first: dict[str, tuple] = {}
     for row in units:
         unit, source, name, sequence = row[:4]
         order = (name or "", sequence, source)
         if unit not in first or order < first[unit][0]:
             first[unit] = (order, row)
-    refs: dict[tuple, list[tuple[int, ObjectRef]]] = defaultdict(list)
-    for unit, source, side, node, position, moving, goal, goal_field in occurrences:
-        if unit in first and first[unit][0][2] == source:
-            ref = ObjectRef(object_nodes[node], None if moving is None else bool(moving), bool(goal), goal_field)
-            refs[(unit, side)].append((position, ref))
     unit_sources: dict[str, set[str]] = defaultdict(set)
     for unit, name in sources:
         unit_sources[unit].add(name)
+    rows = [row for _, (_, row) in sorted(first.items(), key=lambda item: (item[1][0], item[0]))]
     network = FoonNetwork()
-    for unit, (order, row) in sorted(first.items(), key=lambda item: (item[1][0], item[0])):
+    network.add_all(_units_from_rows(rows, occurrences, nodes, states, ingredients, labels,
+                                     lambda row: frozenset(unit_sources.get(row[0], ()))))
+    return network
+
+
+def readings_from_rows(units, occurrences, nodes, states, ingredients, sources, labels) -> list[FunctionalUnit]:
+    """Every reading of every unit, from the rows :func:`network_from_rows` takes: the unit as read in one source.
+
+    Each reading's unit names that source alone (none when the source has
+    no name); they come by source name, then by place in the source, so that
+    a FOON file listing them gives every reading back at its place.
+    """
+    rows = sorted(units, key=lambda row: (row[2] or "", row[3], row[1], row[0]))
+    return _units_from_rows(rows, occurrences, nodes, states, ingredients, labels,
+                            lambda row: frozenset({row[2]} if row[2] else ()))
+
+
+def _units_from_rows(rows, occurrences, nodes, states, ingredients, labels, sources_of) -> list[FunctionalUnit]:
+    """The units of the reading ``rows`` (``read_units`` rows), in their order, each with ``sources_of(row)``."""
+    numbers = label_numbers(labels)
+    object_nodes = nodes_from_rows(nodes, states, ingredients, numbers)
+    wanted = {(row[0], row[1]) for row in rows}
+    refs: dict[tuple, list[tuple[int, ObjectRef]]] = defaultdict(list)
+    for unit, source, side, node, position, moving, goal, goal_field in occurrences:
+        if (unit, source) in wanted:
+            ref = ObjectRef(object_nodes[node], None if moving is None else bool(moving), bool(goal), goal_field)
+            refs[(unit, source, side)].append((position, ref))
+    found = []
+    for row in rows:
+        unit, source = row[:2]
         motion_type, start, end, composite, executor, rate, intervals = row[4:]
         motion = MotionNode(motion_type, start, end, bool(composite), executor, rate,
                             numbers.get(("motion", motion_type)), _intervals(intervals))
-        inputs = tuple(ref for _, ref in sorted(refs.get((unit, "in"), ()), key=_first))
-        outputs = tuple(ref for _, ref in sorted(refs.get((unit, "out"), ()), key=_first))
-        network.add(FunctionalUnit(inputs, motion, outputs, frozenset(unit_sources.get(unit, ()))))
-    return network
+        inputs = tuple(ref for _, ref in sorted(refs.get((unit, source, "in"), ()), key=_first))
+        outputs = tuple(ref for _, ref in sorted(refs.get((unit, source, "out"), ()), key=_first))
+        found.append(FunctionalUnit(inputs, motion, outputs, sources_of(row)))
+    return found
 
 
 _RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
@@ -300,12 +348,29 @@ _MANY = {str(FOON[name]) for name in ("hasInput", "hasOutput", "state", "ingredi
     str(PROV.wasDerivedFrom), _RDF_TYPE}
 
 
+_ONE = ("sequence", "motionType", "startTime", "endTime", "composite", "executor", "successRate", "intervals",
+        "object", "motionIdentifier", "goal", "goalField", "objectType", "stateType", "relatedObject")
+NETWORK_PREDICATES = tuple(sorted({*_MANY, *(str(FOON[name]) for name in _ONE), _LABEL} - {_RDF_TYPE}))
+"""The predicates :func:`network_from_triples` reads, besides ``rdf:type``."""
+NETWORK_CLASSES = (str(FOON.FunctionalUnit), str(FOON.ObjectNode), *_KIND_OF_CLASS)
+"""The classes whose ``rdf:type`` triples it reads (what else a store holds, derived units, is skipped)."""
+
+
 def network_from_triples(triples: Iterable[tuple[str, str, str]]) -> FoonNetwork:
     """Rebuild the network from every triple of the store, ``(subject, predicate, object)`` values, in one pass.
 
     The same network as :func:`network_from_rows` over the ``read_*``
-    queries, without a query: each predicate's pairs are gathered, then
-    turned into those rows in Python.
+    queries, without a query (:func:`rows_from_triples`). Only annotated
+    units (``foon:FunctionalUnit``) are read; derived ones are rebuilt from
+    their derivations (:func:`foonql.rdf.derived.read_derived_units`).
+    """
+    return network_from_rows(**rows_from_triples(triples))
+
+
+def rows_from_triples(triples: Iterable[tuple[str, str, str]]) -> dict[str, list[tuple]]:
+    """The rows of each ``read_*`` query, by name (``units``, ``occurrences``, ...), from the store's triples.
+
+    Each predicate's pairs are gathered in one pass, then turned into those rows in Python.
     """
     one: dict[str, dict[str, str]] = defaultdict(dict)
     many: dict[str, dict[str, list[str]]] = defaultdict(lambda: defaultdict(list))
@@ -314,10 +379,7 @@ def network_from_triples(triples: Iterable[tuple[str, str, str]]) -> FoonNetwork
             many[predicate][subject].append(value)
         else:
             one[predicate][subject] = value
-    f = {name: one[str(FOON[name])] for name in (
-        "sequence", "motionType", "startTime", "endTime", "composite", "executor",
-        "successRate", "intervals", "object", "motionIdentifier", "goal", "goalField", "objectType",
-        "stateType", "relatedObject")}
+    f = {name: one[str(FOON[name])] for name in _ONE}
     label = one[_LABEL]
     positions, derived = many[str(FOON.position)], many[str(PROV.wasDerivedFrom)]
     classes: dict[str, list[str]] = defaultdict(list)
@@ -355,7 +417,8 @@ def network_from_triples(triples: Iterable[tuple[str, str, str]]) -> FoonNetwork
     label_ids = many[str(FOON.labelId)]
     labels = [(cls, label[kind], number) for cls in _KIND_OF_CLASS for kind in classes[cls]
               for number in label_ids.get(kind) or (None,)]
-    return network_from_rows(units, occurrences, nodes, states, ingredients, sources, labels)
+    return {"units": units, "occurrences": occurrences, "nodes": nodes, "states": states,
+            "ingredients": ingredients, "sources": sources, "labels": labels}
 
 
 def _boolean(value: str | None) -> bool | None:

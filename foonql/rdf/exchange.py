@@ -1,8 +1,9 @@
 """Export the knowledge base as RDF (Turtle, N-Triples, JSON-LD) and import such files back.
 
-An import reads the file into a scratch in-memory store, rebuilds its network
-and merges that like any load, so importing an export into an empty knowledge
-base gives back the same network, and into a full one merges the two.
+An import reads the file into a scratch in-memory store, rebuilds each unit
+as read in each of its sources (its readings, at their places there) and
+merges those like any load, so importing an export into an empty knowledge
+base gives back the same triples, and into a full one merges the two.
 """
 
 from __future__ import annotations
@@ -13,8 +14,7 @@ import pyoxigraph as ox
 
 from foonql.choices import EXPORT_SUFFIXES
 from foonql.errors import FoonFormatError
-from foonql.model import FoonNetwork
-from foonql.rdf.merge import MergeReport, SourceInfo, merge_units
+from foonql.rdf.merge import MergeReport, Readings, SourceInfo, merge_stream
 from foonql.rdf.store import KnowledgeBase
 
 __all__ = ["RDF_FORMATS", "export_rdf", "rdf_text", "read_rdf", "import_rdf", "rdf_format_of"]
@@ -42,8 +42,8 @@ def rdf_text(kb: KnowledgeBase, fmt: str = "turtle") -> str:
     return kb.rdf_graph().serialize(format=RDF_FORMATS[fmt])
 
 
-def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dict[str, SourceInfo]]:
-    """Read an RDF export into a network and its sources."""
+def read_rdf(path: str | Path, fmt: str | None = None) -> Readings:
+    """Read an RDF export: each source's name, with what is known of it and its units as read there, in order."""
     fmt = fmt or rdf_format_of(path)
     if fmt not in RDF_FORMATS:
         raise FoonFormatError(f"{path}: not an RDF file (expected .ttl, .nt or .jsonld)")
@@ -54,12 +54,14 @@ def read_rdf(path: str | Path, fmt: str | None = None) -> tuple[FoonNetwork, dic
         raise FoonFormatError(f"{path}: {error}") from error
     scratch.changed()
     identities = scratch.source_identities()
-    sources = {name: SourceInfo(videos, count, identities[name][1], identities[name][0])
-               for name, (count, videos) in scratch.source_files().items()}
-    return scratch.network(), sources
+    readings = {name: (SourceInfo(videos, count, identities[name][1], identities[name][0]), [])
+                for name, (count, videos) in scratch.source_files().items()}
+    for unit in scratch.readings():  # by source, at its place there
+        for name in unit.sources:
+            readings.setdefault(name, (SourceInfo(), []))[1].append(unit)
+    return readings
 
 
 def import_rdf(kb: KnowledgeBase, path: str | Path, fmt: str | None = None) -> MergeReport:
-    """Merge the network of an RDF file into ``kb``."""
-    network, sources = read_rdf(path, fmt)
-    return merge_units(kb, network, sources)
+    """Merge the units of an RDF file, as read in each of their sources, into ``kb``."""
+    return merge_stream(kb, [read_rdf(path, fmt)])

@@ -25,6 +25,7 @@ from itertools import islice
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pyoxigraph as ox
 import rdflib
@@ -32,10 +33,13 @@ from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
 from rdflib.query import Result
 
 from foonql.errors import StoreError
-from foonql.model import FoonNetwork
-from foonql.rdf import network_index, rollback
+from foonql.model import FoonNetwork, FunctionalUnit
+from foonql.rdf import index_file, rollback
 from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
+
+if TYPE_CHECKING:
+    from foonql.rdf import network_index
 
 __all__ = ["KnowledgeBase", "REMOTE_BATCH", "VALUES_BATCH", "open_kb", "load_query"]
 
@@ -76,6 +80,7 @@ REMOTE_BATCH = 16_000
 """Bytes of statements per ``INSERT DATA`` request to a remote endpoint (about 200 triples): Virtuoso
 refuses a request whose SQL translation passes 10,000 lines (at about 50 kB of statements)."""
 
+_RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
 _TURTLE_HEADER = f"BASE <{FOONID}>\n" + "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
 
 
@@ -325,7 +330,7 @@ class KnowledgeBase:
             self._view = None
             self.store = None
             gc.collect()  # the writable store's last reference goes: its lock with it
-            self._files_seen = network_index.fingerprint(self.folder)
+            self._files_seen = index_file.fingerprint(self.folder)
             self.store = ox.Store.read_only(str(self.folder))
 
     def _native_write(self, write, data) -> None:
@@ -360,7 +365,7 @@ class KnowledgeBase:
         """Note that the store changed: cached views are rebuilt on next use, the kept index is dropped."""
         self.generation += 1
         if self.folder is not None:
-            network_index.drop_stored_index(self.folder)
+            index_file.drop_stored_index(self.folder)
 
     # ------------------------------------------------------------ views
 
@@ -371,32 +376,43 @@ class KnowledgeBase:
         endpoint by seven SELECTs.
         """
         if self._network is None or self._network_generation != self.generation:
-            from foonql.rdf.convert import network_from_rows, network_from_triples
+            from foonql.rdf.convert import network_from_rows
 
-            if self.kind == "remote":
-                self._network = network_from_rows(**{
-                    name: self.named_select(f"read_{name}")
-                    for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources", "labels")
-                })
-            else:
-                self._network = network_from_triples(
-                    (quad.subject.value, quad.predicate.value, quad.object.value)
-                    for quad in self.store.quads_for_pattern(None, None, None, ox.DefaultGraph()))
+            self._network = network_from_rows(**self._network_rows())
             self._network_generation = self.generation
         return self._network
 
-    def stored_index(self) -> network_index.StoredIndex:
-        """The network's structure at level 3 as integer arrays, built without the Python model.
+    def readings(self) -> list[FunctionalUnit]:
+        """Every unit as read in each of its sources (naming that source alone), by source name and place there.
 
-        Kept in a folder's store (:mod:`foonql.rdf.network_index`) and read
-        from there while the store is unchanged; once per change.
+        What a whole-network FOON export writes, so that loading it gives
+        every reading back (:func:`~foonql.rdf.convert.readings_from_rows`).
         """
+        from foonql.rdf.convert import readings_from_rows
+
+        return readings_from_rows(**self._network_rows())
+
+    def _network_rows(self) -> dict[str, list[tuple]]:
+        """The rows of the ``read_*`` queries: from a remote endpoint by seven SELECTs, else from the triples."""
+        from foonql.rdf.convert import rows_from_triples
+
         if self.kind == "remote":
-            raise StoreError(f"{self.location} is a remote endpoint: its network is read, not indexed in place")
-        if self._index is None or self._index_generation != self.generation:
-            self._index = network_index.stored_index(self.store, self.folder, self._files_seen)
-            self._index_generation = self.generation
-        return self._index
+            return {name: self.named_select(f"read_{name}")
+                    for name in ("units", "occurrences", "nodes", "states", "ingredients", "sources", "labels")}
+        return rows_from_triples(self._network_triples())
+
+    def _network_triples(self) -> Iterator[tuple[str, str, str]]:
+        """The triples the network is read from, predicate by predicate: nothing else the store holds."""
+        from foonql.rdf.convert import NETWORK_CLASSES, NETWORK_PREDICATES
+
+        graph = ox.DefaultGraph()
+        for predicate in NETWORK_PREDICATES:
+            for quad in self.store.quads_for_pattern(None, ox.NamedNode(predicate), None, graph):
+                yield quad.subject.value, predicate, quad.object.value
+        kind = ox.NamedNode(_RDF_TYPE)
+        for cls in NETWORK_CLASSES:
+            for quad in self.store.quads_for_pattern(None, kind, ox.NamedNode(cls), graph):
+                yield quad.subject.value, _RDF_TYPE, cls
 
     def subject_objects(self, predicate: str) -> Iterator[tuple[str, str]]:
         """Every (subject, object) pair of ``predicate`` (``foon:input``, ``rdfs:label``) in the default graph, as text.
@@ -413,6 +429,21 @@ class KnowledgeBase:
         pattern = ox.NamedNode(iri)
         return ((quad.subject.value, quad.object.value)
                 for quad in self.store.quads_for_pattern(None, pattern, None, ox.DefaultGraph()))
+
+    def stored_index(self) -> network_index.StoredIndex:
+        """The network's structure at level 3 as integer arrays, built without the Python model.
+
+        Kept in a folder's store (:mod:`foonql.rdf.network_index`) and read
+        from there while the store is unchanged; once per change.
+        """
+        if self.kind == "remote":
+            raise StoreError(f"{self.location} is a remote endpoint: its network is read, not indexed in place")
+        if self._index is None or self._index_generation != self.generation:
+            from foonql.rdf import network_index
+
+            self._index = network_index.stored_index(self.store, self.folder, self._files_seen)
+            self._index_generation = self.generation
+        return self._index
 
     def source_files(self) -> dict[str, tuple[int | None, tuple[str, ...]]]:
         """Every source file: (units read from it, the videos it annotates)."""
@@ -500,7 +531,7 @@ def _open_folder(path: Path, create: bool, wait: float, shared: bool) -> Knowled
     except StoreError:
         if not (path / "CURRENT").is_file():
             raise
-    seen = network_index.fingerprint(path)
+    seen = index_file.fingerprint(path)
     try:
         store = ox.Store.read_only(str(path))
     except OSError as error:
