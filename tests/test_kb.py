@@ -70,6 +70,8 @@ def test_a_whole_network_export_keeps_every_units_sources_and_every_sources_vide
     assert again.source_files() == files  # videos and units read of each of the 111 files
     assert again.source_identities() == foon111_kb.source_identities()
     assert stats(again) == stats(foon111_kb)
+    assert again.readings() == foon111_kb.readings()  # each unit as read in each of its files, at its place there
+    assert sorted(again.dump_ntriples().splitlines()) == sorted(foon111_kb.dump_ntriples().splitlines())
 
 
 def test_loading_a_network_export_into_the_store_it_came_from_changes_nothing(recipes_dir, tmp_path):

@@ -140,7 +140,10 @@ def _node_names(kb: KnowledgeBase, level: int) -> tuple[dict[str, str], dict[str
         state_types = dict(kb.subject_objects("foon:stateType"))
         related = dict(kb.subject_objects("foon:relatedObject"))
         named.update(state_types.values(), related.values())
-    labels = {subject: label for subject, label in kb.subject_objects("rdfs:label") if subject in named}
+    labels: dict[str, str] = {}
+    for subject, label in kb.subject_objects("rdfs:label"):
+        if subject in named and (subject not in labels or label < labels[subject]):
+            labels[subject] = label  # a node two loads list in two orders has two display labels: the smaller
     types = {node: labels[kind] for node, kind in type_of.items()}
     if level == 3:
         names = {node: labels[node] for node in types}
