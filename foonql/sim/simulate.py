@@ -23,7 +23,7 @@ from foonql.sim.executor import StepExecutor
 from foonql.sim.frames import FrameRecorder
 from foonql.sim.processes import process_skill
 from foonql.sim.report import SimulationRun, StepResult
-from foonql.sim.scene import KitchenScene
+from foonql.sim.scene import COUNTER_CENTRE, COUNTER_HALF_EXTENTS, KitchenScene
 from foonql.sim.shapes import ShapeSpec, ShapeTable, UnknownShapeWarning, load_shape_table
 from foonql.sim.skills import place_offset, support_height
 from foonql.sim.staging import SceneTask, Staging, layout, stage
@@ -31,6 +31,7 @@ from foonql.sim.staging import SceneTask, Staging, layout, stage
 __all__ = ["ProgressCallback", "simulate_task_sequence", "build_kitchen", "stage_units", "print_progress"]
 
 _OPEN_CONTAINERS = ("round_container", "box_container")
+_ROUND = ("round_container", "cylinder", "sphere")
 
 ProgressCallback = Callable[[int, int, StepResult], None]
 """Called after each step with (step number from 1, number of steps, its result)."""
@@ -53,20 +54,30 @@ def stage_units(units: Sequence[FunctionalUnit], library: MotionLibrary, shapes:
 def _footprint(spec: ShapeSpec) -> tuple[float, float]:
     """The circle a body covers on the table: its radius, and how far its frame lies outwards of its centre.
 
-    A spoon, laid with its handle towards the arm, has its frame at its tip,
+    A round body covers its own circle (not its bounding box's); a spoon,
+    laid with its handle towards the arm, has its frame at its tip,
     outwards of the middle of its length; other bodies' frames are at their centres.
     """
     if spec.kind == "spoon":
         return spec.footprint_radius, (spec.extent[0] - spec.size[0]) / 2
+    if spec.kind in _ROUND:
+        return spec.radius, 0.0
     return spec.footprint_radius, 0.0
+
+
+def _counter_top() -> tuple[float, float, float, float]:
+    """The counter's top as (x from, x to, y from, y to), metres."""
+    (cx, cy, _), (hx, hy, _) = COUNTER_CENTRE, COUNTER_HALF_EXTENTS
+    return (cx - hx, cx + hx, cy - hy, cy + hy)
 
 
 def build_kitchen(scene: KitchenScene, staging: Staging,
                   positions: Mapping[str, tuple[float, float]] | None = None) -> None:
     """Create the staged bodies in ``scene``, laid out on the table, and let them settle.
 
-    Pour targets are laid out first, then what is poured into them (each
-    beside its target), then the rest; utensils lie with their handles
+    Pour targets (and what they are set on: a pan's stove) are laid out
+    first, then what is poured into them (each beside its target), then the
+    rest, the largest first; utensils lie with their handles
     towards the arm. ``positions`` puts named top-level
     bodies at given table positions (x, y) instead of the layout's (to move
     a target out of reach, say).
@@ -75,16 +86,20 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
     pours = [step.task for step in staging.steps
              if isinstance(step.task, SceneTask) and step.task.skill in ("pour", "sprinkle")]
     rank = {name: 0 for task in pours for name in (task.target,)}
+    settings = [step.task for step in staging.steps if isinstance(step.task, SceneTask)
+                and step.task.skill == "pick-and-place" and step.task.moved in rank]
+    rank.update({task.target: 0 for task in settings})  # a stove the poured-into pan is set on
     rank.update({task.moved: 1 for task in pours if task.moved not in rank})
-    top = sorted((p for p in staging.placements if p.holder is None), key=lambda p: rank.get(p.name, 2))
+    top = sorted((p for p in staging.placements if p.holder is None),
+                 key=lambda p: (rank.get(p.name, 2), -_footprint(scene.shapes.lookup(p.label))[0]))
     order = {p.name: index for index, p in enumerate(top)}
     partners: dict[str, int] = {}
-    for task in pours:
+    for task in (*settings, *pours):
         if task.target in order and task.moved in order:
             first, second = sorted((task.moved, task.target), key=order.get)
             partners.setdefault(second, order[first])
     footprints = [_footprint(scene.shapes.lookup(p.label)) for p in top]
-    laid = layout([radius for radius, _ in footprints], [partners.get(p.name) for p in top])
+    laid = layout([radius for radius, _ in footprints], [partners.get(p.name) for p in top], _counter_top())
     spots: dict[str, tuple[float, float, float]] = {}
     for p, (x, y), (_, shift) in zip(top, laid, footprints):
         if p.name in positions:

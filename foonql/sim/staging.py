@@ -22,9 +22,12 @@ from foonql.sim.mapping import StepTask, Unmapped, container_of, map_unit
 from foonql.sim.processes import PROCESS_SKILLS
 from foonql.sim.shapes import ShapeTable
 
-__all__ = ["Placement", "SceneTask", "StagedStep", "Staging", "stage", "layout"]
+__all__ = ["Placement", "SceneTask", "StagedStep", "Staging", "stage", "layout", "LAYOUT_GAP"]
 
 _SIDE_REACH = 0.52
+LAYOUT_GAP = 0.03
+_BEST_ARC = 0.47
+"""Metres the layout keeps between the footprints of two bodies when the counter has room."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -213,22 +216,28 @@ def stage(units: Sequence[FunctionalUnit], skills: Sequence[str | None], reasons
     return stager.result
 
 
-def layout(radii: Sequence[float], partners: Sequence[int | None] = ()) -> list[tuple[float, float]]:
-    """Table positions (x, y) for bodies of footprint ``radii``, in front of the arm.
+def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
+           counter: tuple[float, float, float, float] = (-math.inf, math.inf, -math.inf, math.inf),
+           ) -> list[tuple[float, float]]:
+    """Table positions (x, y) for bodies of footprint ``radii``, in front of the arm, none overlapping.
 
     Candidates lie on arcs 0.36-0.64 m from the arm's base, between -60 and
     60 degrees and at least 0.25 m in front of it; each body takes the first
-    candidate at least 3 cm clear of the bodies already placed (on a crowded
-    table, the most clear one), trying the nearest arcs and the middle
-    first. ``partners[i]`` names a body placed earlier that body i is poured
-    into or from: body i then goes beside it on the same arc, where the arm
-    holds the poured container from the side facing it and tilts it with
-    its wrist (arcs beyond 0.52 m, where a hand held level reaches badly,
-    count against a candidate).
+    candidate at least :data:`LAYOUT_GAP` clear of the bodies already placed,
+    trying the nearest arcs and the middle first. When none of those is clear
+    (a crowded counter), the wider workspace is tried: arcs every 3 cm from
+    0.28 to 0.7 m, every 2.5 degrees between -100 and 100, inside the ``counter`` (x from, x to, y from, y to,
+    metres; the arm reaches all of it from above), and only when that is full
+    too the most clear of those; there a body goes where the arm works best
+    (nearest the 0.47 m arc, then within 60 degrees), unless it has a partner. ``partners[i]`` names a body placed
+    earlier that body i is poured into or from: body i then goes beside it on
+    the same arc, where the arm holds the poured container from the side
+    facing it and tilts it with its wrist (arcs beyond 0.52 m, where a hand
+    held level reaches badly, count against a candidate).
     """
     rings = (0.46, 0.52, 0.4, 0.58, 0.36, 0.64)
-    grid = [(x, y) for x, y in ((r * math.cos(math.radians(a)), r * math.sin(math.radians(a)))
-                                for r in rings for a in range(-60, 61, 5)) if x >= 0.25]
+    grid = _arcs(rings, 60, 0.25)
+    wide = _arcs(tuple(0.28 + 0.03 * k for k in range(15)), 100, -math.inf, 2.5)
     placed: list[tuple[float, float, float]] = []
     for index, radius in enumerate(radii):
         partner = partners[index] if index < len(partners) else None
@@ -244,11 +253,30 @@ def layout(radii: Sequence[float], partners: Sequence[int | None] = ()) -> list[
 
             def preference(c: tuple[float, float]) -> tuple:
                 return (min(math.dist(c, aim) for aim in aims) + max(0.0, math.hypot(*c) - _SIDE_REACH),)
-        candidates = sorted(grid, key=preference)
 
         def clearance(xy: tuple[float, float]) -> float:
             return min((math.dist(xy, (px, py)) - radius - pr for px, py, pr in placed), default=1.0)
 
-        x, y = next((xy for xy in candidates if clearance(xy) >= 0.03), None) or max(candidates, key=clearance)
+        candidates = sorted(grid, key=preference)
+        spot = next((xy for xy in candidates if clearance(xy) >= LAYOUT_GAP), None)
+        if spot is None:
+            candidates = sorted((xy for xy in wide if counter[0] + radius <= xy[0] <= counter[1] - radius
+                                 and counter[2] + radius <= xy[1] <= counter[3] - radius),
+                                key=preference if partner is not None else _comfort)
+            spot = next((xy for xy in candidates if clearance(xy) >= LAYOUT_GAP), None) or \
+                max(candidates, key=clearance)
+        x, y = spot
         placed.append((x, y, radius))
     return [(x, y) for x, y, _ in placed]
+
+
+def _comfort(xy: tuple[float, float]) -> float:
+    """How badly the arm works at ``xy`` (m; lower is better): off its best arc, then beyond 60 degrees to a side."""
+    return abs(math.hypot(*xy) - _BEST_ARC) + 0.1 * max(0.0, abs(math.degrees(math.atan2(xy[1], xy[0]))) - 60.0) / 30.0
+
+
+def _arcs(rings: Sequence[float], degrees: float, nearest_x: float, every: float = 5.0) -> list[tuple[float, float]]:
+    """Points every ``every`` degrees on arcs of ``rings`` (m) about the arm's base, within +-``degrees``, x >= ``nearest_x``."""
+    angles = [-degrees + every * k for k in range(round(2 * degrees / every) + 1)]
+    return [(x, y) for x, y in ((r * math.cos(math.radians(a)), r * math.sin(math.radians(a)))
+                                for r in rings for a in angles) if x >= nearest_x]
