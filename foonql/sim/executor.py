@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pybullet as pb
@@ -34,6 +34,7 @@ from foonql.errors import FoonqlError
 from foonql.motion import MotionLibrary, generate_motion
 from foonql.motion.demonstrations import minimum_jerk
 from foonql.motion.generate import meet_constraints
+from foonql.sim.clearance import BLOCKING_DEPTH, CLEARANCE, MAX_LIFT, Clearance, Hit, lift_profile
 from foonql.sim.grasping import TOOL_SKILLS, Grasp, GraspPlanner
 from foonql.sim.cutting import MAX_CUTS, check_cut, check_mashed, cut_offsets, expected_pieces, mash, split
 from foonql.sim.outcomes import (
@@ -86,8 +87,25 @@ _JOINT_SPEED = 1.0
 _LEAD_IN = 0.1
 _REACH_EVERY = 5
 _PLACING = ("pick-and-place", *LID_SKILLS)
+_PINNED = (*_PLACING, "crack", "squeeze")
+"""Skills whose motion ends where the body is put down (or broken over its container): a lift never moves that end."""
+_LIFT_ROUNDS = 4
+_CHECK_STEP = 0.4
+"""Metres per 10 ms at which a carry is sampled for the clearance check (every fifth of these: 2 cm apart)."""
 _EXACT = ("scoop",)
 """Skills whose generated path is bent onto its key constraints exactly (a scoop's sweep has more than its harmonics fit)."""
+
+
+@dataclass(frozen=True, slots=True)
+class _Plan:
+    """A grasp's plan: the hand ``poses`` to reach, the moved body's poses while ``carried`` to its lift and
+    ``moving`` along the motion (at motion ``samples`` of ``count``)."""
+
+    poses: list[Pose]
+    carried: list[Pose]
+    moving: list[Pose]
+    samples: list[int]
+    count: int
 
 
 def _pose_of(sample: np.ndarray) -> Pose:
@@ -156,6 +174,13 @@ class StepExecutor:
         if not isinstance(staged.task, SceneTask):
             return StepResult.not_simulated(staged, staged.task.reason)
         task = staged.task
+        made = [name for name in task.contents if name in self.scene.objects or task.skill in ("crack", "squeeze")]
+        if len(made) < len(task.contents):  # an egg an earlier step did not crack made no contents
+            if not made and task.skill in ("pour", "sprinkle", "scoop", "spread"):
+                return StepResult(motion, objects, "failed", {}, 0.0, task.skill,
+                                  f"nothing to {task.skill}: an earlier step did not make "
+                                  f"{', '.join(repr(name) for name in task.contents)}")
+            task = replace(task, contents=tuple(made))
         pieces = self.scene.objects[task.moved].pieces
         if pieces and task.skill == "pick-and-place":
             return self._place_pieces(staged, task, start)
@@ -218,51 +243,137 @@ class StepExecutor:
                           measurements, self.scene.sim_time - start, task.skill,
                           None if failed is None else f"piece {results.index(failed) + 1}: {failed.reason}")
 
-    def _key_poses(self, motion: str, task: SceneTask, grasp: Grasp) -> list[Pose]:
-        """The hand poses a step with ``grasp`` must reach: over the grasp, at it, the tool's lift, the motion.
+    def _plan(self, motion: str, task: SceneTask, grasp: Grasp, lift: np.ndarray | None,
+              hand: Pose | None = None) -> _Plan:
+        """The poses a step with ``grasp`` must reach, and where the moved body would go meanwhile.
 
-        The motion is generated as it will be once the body is held (from
-        the pose the grasp predicts) and sampled every :data:`_REACH_EVERY`
-        samples and at its end.
+        The hand must reach over the grasp, the grasp, the tool's lift and
+        the motion, which is generated as it will be once the body is held
+        (from the pose the grasp predicts), raised by ``lift`` (m per
+        sample), and sampled every :data:`_REACH_EVERY` samples and at its
+        end. The body goes along the carry to the lift (up, across, down:
+        :meth:`_transit_legs`) and then along those motion samples. With
+        ``hand`` the body is held already, by the hand there.
         """
-        hand = grasp.start.compose(grasp.hand_in_frame)
+        frame = grasp.start.compose(grasp.hand_in_frame)
+        body = self.scene.pose(task.moved)
+        body_in_hand = (hand or frame).inverse().compose(body)
         held = grasp.start.compose(grasp.frame_in_body) if task.skill in TOOL_SKILLS else grasp.start
-        to_hand = held.inverse().compose(hand)
-        poses = [hand.compose(Pose((0.0, 0.0, -_APPROACH))), hand]
+        to_hand = held.inverse().compose(frame)
+        poses = [frame.compose(Pose((0.0, 0.0, -_APPROACH))), frame]
+        carried: list[Pose] = []
         if grasp.lift is not None:
             held = grasp.lift
             poses.append(held.compose(to_hand))
+            here = hand or frame
+            for leg in self._transit_legs(here, poses[-1]):
+                line = self.line_poses(leg, _CHECK_STEP, here)
+                carried += [each.compose(body_in_hand) for each in (*line[4::5], line[-1])]
+                here = leg
         path = self._trajectory(motion, task, held)
+        if lift is not None:
+            path[:, 2] += lift
         samples = [*range(0, len(path), _REACH_EVERY), len(path) - 1]
-        return poses + [_pose_of(path[k]).compose(to_hand) for k in samples]
+        frames = [_pose_of(path[k]) for k in samples]
+        to_body = grasp.frame_in_body.inverse()
+        return _Plan(poses + [each.compose(to_hand) for each in frames], carried,
+                     [each.compose(to_body) for each in frames], samples, len(path))
+
+    def _clear_plan(self, motion: str, task: SceneTask, grasp: Grasp, clearance: Clearance,
+                    hand: Pose | None) -> tuple[_Plan, np.ndarray | None, Grasp] | Hit:
+        """The plan of ``grasp`` raised until the moved body passes clear of what it would hit, or the worst hit.
+
+        A hit while the body is carried to its lift raises the lift (the
+        motion then starts over what stands beside the target); a hit of the
+        motion raises its samples there (:func:`lift_profile`), its end
+        pinned where the body is put down. Each is raised by at most
+        :data:`MAX_LIFT`, in up to :data:`_LIFT_ROUNDS` rounds; what still
+        comes nearer than the clearance after them is accepted only when no
+        hit is deeper than :data:`BLOCKING_DEPTH` into a body. Returns the
+        cleared plan, the motion's lift (None when not raised) and the grasp
+        with its lift raised, or the worst hit left.
+        """
+        lift, raised, last = None, 0.0, False
+        for round_ in range(_LIFT_ROUNDS + 1):
+            plan = self._plan(motion, task, grasp, lift, hand)
+            carried, moving = clearance.held_hits(plan.carried), clearance.held_hits(plan.moving)
+            hits = carried + moving
+            last = last or round_ == _LIFT_ROUNDS
+            if not hits or (last and min(hit.gap for hit in hits) >= -BLOCKING_DEPTH):
+                return plan, lift, grasp
+            if last:
+                break
+            if carried:
+                up = min(max(hit.lift for hit in carried), MAX_LIFT - raised)
+                raised += up
+                last = raised >= MAX_LIFT
+                x, y, z = grasp.lift.position
+                grasp = replace(grasp, lift=Pose((x, y, z + up), grasp.lift.orientation))
+                continue
+            extra = lift_profile(plan.count, [(plan.samples[hit.index], hit.lift) for hit in moving],
+                                 2 * _REACH_EVERY, task.skill in _PINNED)
+            lift = np.minimum(extra if lift is None else lift + extra, MAX_LIFT)
+            last = lift.max() >= MAX_LIFT
+        return min(hits, key=lambda hit: hit.gap)
 
     def _choose_grasp(self, motion: str, task: SceneTask, pose: Pose,
-                      hand: Pose | None = None) -> tuple[Grasp, dict] | Outcome:
-        """The first grasp whose key poses the arm reaches (by inverse kinematics), with its worst miss and rank.
+                      hand: Pose | None = None) -> tuple[Grasp, dict, np.ndarray | None] | Outcome:
+        """The first grasp whose key poses the arm reaches (by inverse kinematics) clear of the other bodies.
 
-        With ``hand`` the body is held already (by the hand there): only
-        each grasp's frame and lift count. When none is reachable the step
-        fails before the arm moves, with the best grasp's miss: a pose that
-        failed the check is never driven.
+        Each grasp's plan is first raised over what the moved body would hit
+        (:meth:`_clear_plan`), then its key poses are solved, the hand's
+        links checked at each solution. Returns the grasp, its worst miss,
+        rank and lift, and the lift (m per motion sample) or None. With
+        ``hand`` the body is held already (by the hand there): only each
+        grasp's frame and lift count. When no grasp is reachable and clear
+        the step fails before the arm moves, with the best grasp's miss or
+        the hit that blocked a reachable one: a pose that failed the check
+        is never driven.
         """
         best = (math.inf, 0, 0)
+        blocked: str | None = None
         grasps = self.grasping.grasps(task, pose)
         if hand is not None:
             starts = [pose if task.skill in TOOL_SKILLS else pose.compose(grasp.frame_in_body) for grasp in grasps]
             grasps = [Grasp(start, start.inverse().compose(hand), grasp.frame_in_body, grasp.lift)
                       for start, grasp in zip(starts, grasps) if grasp.lift is not None]
+        clearance = Clearance(self.scene, task.moved, task.target, task.skill)
         for tried, grasp in enumerate(grasps, 1):
-            poses = self._key_poses(motion, task, grasp)[2 if hand is not None else 0:]
-            miss, where = self.arm.reach(poses)
+            cleared = self._clear_plan(motion, task, grasp, clearance, hand)
+            if isinstance(cleared, Hit):
+                blocked = blocked or cleared.describe(f"the carried {task.moved!r}")
+                continue
+            plan, lift, grasp = cleared
+            poses = plan.poses[2 if hand is not None else 0:]
+            touched: list[Hit] = []
+
+            def probe(index: int) -> None:
+                hit = clearance.hand_hit(self.arm.body, index)
+                if hit is not None:
+                    touched.append(hit)
+
+            miss, where = self.arm.reach(poses, probe=probe)
+            touched = [hit for hit in touched if hit.gap < -BLOCKING_DEPTH]
+            if miss <= REACH_TOLERANCE and not touched:
+                figures = {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
+                if lift is not None:
+                    figures["lifted_m"] = round(float(lift.max()), 3)
+                return grasp, figures, lift
             if miss <= REACH_TOLERANCE:
-                return grasp, {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
+                blocked = blocked or min(touched, key=lambda hit: hit.gap).describe("the hand")
+                continue
             best = min(best, (miss, where, len(poses)))
         miss, where, count = best
+        figures = {**({"reach_miss_m": round(miss, 4)} if miss < math.inf else {}), "grasps_tried": len(grasps)}
+        if blocked is not None and miss == math.inf:
+            return Outcome(False, figures, f"no clear path: no grasp of {len(grasps)} passes clear, {blocked} "
+                                           f"(clearance {CLEARANCE} m)")
         stage = ("over the grasp", "the grasp", "the lift")[where] if where < 2 + (grasps[0].lift is not None) \
             else f"the motion ({where} of {count} key poses)"
-        return Outcome(False, {"reach_miss_m": round(miss, 4), "grasps_tried": len(grasps)},
+        note = f"; others are blocked: {blocked}" if blocked is not None else ""
+        return Outcome(False, figures,
                        f"out of reach: no grasp of {len(grasps)} reaches every key pose, the best misses "
-                       f"{stage} by {miss:.3f} m (tolerance {REACH_TOLERANCE} m)")
+                       f"{stage} by {miss:.3f} m (tolerance {REACH_TOLERANCE} m){note}")
 
     def _execute(self, motion: str, task: SceneTask) -> Outcome:
         scene, arm = self.scene, self.arm
@@ -275,7 +386,7 @@ class StepExecutor:
         choice = self._choose_grasp(motion, task, scene.pose(task.moved), arm.hand_pose() if holding else None)
         if isinstance(choice, Outcome):
             return choice
-        grasp_choice, reach = choice
+        grasp_choice, reach, lift = choice
         frame_in_body = grasp_choice.frame_in_body
         if not holding:
             grasp = grasp_choice.start.compose(grasp_choice.hand_in_frame)
@@ -294,6 +405,8 @@ class StepExecutor:
             held = scene.pose(task.moved).compose(frame_in_body)
             to_hand = held.inverse().compose(arm.hand_pose())  # the grip as it is after the lift
         path = self._trajectory(motion, task, held)
+        if lift is not None:  # over what the body would have hit (planned for the pose the grasp predicted)
+            path[:, 2] += np.interp(np.linspace(0.0, 1.0, len(path)), np.linspace(0.0, 1.0, len(lift)), lift)
         stirring = task.skill in ("stir", "mix")
         before = self._contents_in(task) if stirring else None
         cutting = task.skill in ("chop", "mash")
@@ -522,9 +635,9 @@ class StepExecutor:
             self.follow([target])
         return math.dist(self.arm.hand_pose().position, target.position)
 
-    def line_poses(self, target: Pose, speed: float = TRANSIT_SPEED) -> list[Pose]:
-        """Hand poses every 10 ms along a straight line (and a slerp) from where the hand is to ``target``."""
-        here = self.arm.hand_pose()
+    def line_poses(self, target: Pose, speed: float = TRANSIT_SPEED, start: Pose | None = None) -> list[Pose]:
+        """Hand poses every 10 ms along a straight line (and a slerp) from where the hand is (or ``start``) to ``target``."""
+        here = self.arm.hand_pose() if start is None else start
         distance = min(math.dist(here.position, target.position), _LONGEST_TRANSIT)
         count = max(10, math.ceil(distance / speed / _SAMPLE_PERIOD))
         return [Pose(tuple(np.add(here.position, np.subtract(target.position, here.position) * k / count)),
@@ -540,11 +653,15 @@ class StepExecutor:
 
     def _transit(self, target: Pose, speed: float = TRANSIT_SPEED) -> None:
         """Move the hand to ``target`` over the safe height: up, across, down (at ``speed`` m/s)."""
-        here = self.arm.hand_pose()
+        for leg in self._transit_legs(self.arm.hand_pose(), target):
+            self._line(leg, speed)
+
+    @staticmethod
+    def _transit_legs(here: Pose, target: Pose) -> list[Pose]:
+        """Where each straight leg of a transit from ``here`` to ``target`` ends: up to the safe height, across, down."""
         height = max(_SAFE_HEIGHT, here.position[2], target.position[2] + 0.05)
-        self._line(Pose((here.position[0], here.position[1], height), here.orientation), speed)
-        self._line(Pose((target.position[0], target.position[1], height), target.orientation), speed)
-        self._line(target, speed)
+        return [Pose((here.position[0], here.position[1], height), here.orientation),
+                Pose((target.position[0], target.position[1], height), target.orientation), target]
 
     def _let_go(self) -> None:
         """Release the held body, move the hand clear of it, and let it collide with the arm again."""

@@ -108,7 +108,9 @@ class GraspPlanner:
         it stands on, then round the target by each of :data:`_POUR_TURNS`,
         so the pour's own motion sweeps little of the counter.
         Other skills hold the body from above, the hand turned 0 or 180
-        degrees about its approach (a round body also 90 degrees either way):
+        degrees about its approach, then 90 degrees either way (a tool only
+        when it is round; the grasp is a fixed constraint, so a wide body
+        is held across too, where its palm clears a neighbour):
         a tool in its own frame, lifted over its container, its heading as it
         lay, then turned by each of :data:`_TOOL_SWINGS`; anything else at
         the top of its bounding box (:meth:`upright`).
@@ -117,7 +119,7 @@ class GraspPlanner:
         if task.skill not in SIDE_GRASP:
             tool = task.skill in TOOL_SKILLS
             frame_in_body = tool_tilt(task.skill).inverse() if tool else Pose((0.0, 0.0, 0.0))
-            turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if spec.kind in _ROUND else (0.0, math.pi)
+            turns = (0.0, math.pi, math.pi / 2, -math.pi / 2) if spec.kind in _ROUND or not tool else (0.0, math.pi)
             if not tool:
                 frame, height = self.upright(task.moved)
                 return [Grasp(frame, Pose((0.0, 0.0, height), _turned(HAND_DOWN, turn)), pose.inverse().compose(frame))

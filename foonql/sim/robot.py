@@ -13,7 +13,7 @@ object are switched off while it is held and until the hand is clear of it.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import pybullet as pb
@@ -21,7 +21,7 @@ import pybullet_data
 
 from foonql.errors import SimulationError
 
-__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "REACH_TOLERANCE"]
+__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "HAND_LINKS", "REACH_TOLERANCE"]
 
 HOME_POSTURE = (0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785)
 REACH_TOLERANCE = 0.03
@@ -29,6 +29,8 @@ REACH_TOLERANCE = 0.03
 _ARM = tuple(range(7))
 _FINGERS = (9, 10)
 _GRASP_LINK = 11
+HAND_LINKS = (6, 7, 8, 9, 10)
+"""The links of the wrist, hand and fingers: the ones that come near what the arm works on."""
 _ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 _FINGER_OPEN = 0.04
 
@@ -137,14 +139,17 @@ class PandaArm:
         self._restore(saved)
         return angles, miss
 
-    def reach(self, targets: Sequence[Pose], refinements: int = 3) -> tuple[float, int]:
+    def reach(self, targets: Sequence[Pose], refinements: int = 3,
+              probe: Callable[[int], None] | None = None) -> tuple[float, int]:
         """How well the arm reaches ``targets`` in turn, from the home posture: the worst miss (m) and where.
 
         The first two targets (a grasp's approach and the grasp) are solved
         as :meth:`solve_from_home` does, each next one warm-started from the previous solution (as the arm would
         move through them) and refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
-        disturbed. Returns the largest distance between a target and the
-        grasp frame at its solution, and the index of that target.
+        disturbed. ``probe(index)`` is called with the joints at each
+        target's solution (to check what the arm would touch there). Returns
+        the largest distance between a target and the grasp frame at its
+        solution, and the index of that target.
         """
         saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
         angles, worst, where = list(HOME_POSTURE), 0.0, 0
@@ -157,6 +162,8 @@ class PandaArm:
                     break
             if miss > worst:
                 worst, where = miss, index
+            if probe is not None:
+                probe(index)
         self._restore(saved)
         return worst, where
 

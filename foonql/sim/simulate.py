@@ -51,18 +51,17 @@ def stage_units(units: Sequence[FunctionalUnit], library: MotionLibrary, shapes:
     return stage(units, skills, reasons, shapes)
 
 
-def _footprint(spec: ShapeSpec) -> tuple[float, float]:
-    """The circle a body covers on the table: its radius, and how far its frame lies outwards of its centre.
+def _footprint(spec: ShapeSpec) -> tuple[float, float, float]:
+    """The circle a body covers on the table: its bounding box's radius, its own, and how far its frame lies outwards of its centre.
 
-    A round body covers its own circle (not its bounding box's); a spoon,
-    laid with its handle towards the arm, has its frame at its tip,
-    outwards of the middle of its length; other bodies' frames are at their centres.
+    A round body covers its own circle, inside its bounding box's (which
+    leaves the hand room beside it); a spoon, laid with its handle towards
+    the arm, has its frame at its tip, outwards of the middle of its
+    length; other bodies' frames are at their centres.
     """
     if spec.kind == "spoon":
-        return spec.footprint_radius, (spec.extent[0] - spec.size[0]) / 2
-    if spec.kind in _ROUND:
-        return spec.radius, 0.0
-    return spec.footprint_radius, 0.0
+        return spec.footprint_radius, spec.footprint_radius, (spec.extent[0] - spec.size[0]) / 2
+    return spec.footprint_radius, spec.radius if spec.kind in _ROUND else spec.footprint_radius, 0.0
 
 
 def _counter_top() -> tuple[float, float, float, float]:
@@ -99,9 +98,10 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
             first, second = sorted((task.moved, task.target), key=order.get)
             partners.setdefault(second, order[first])
     footprints = [_footprint(scene.shapes.lookup(p.label)) for p in top]
-    laid = layout([radius for radius, _ in footprints], [partners.get(p.name) for p in top], _counter_top())
+    laid = layout([radius for radius, _, _ in footprints], [partners.get(p.name) for p in top], _counter_top(),
+                  [tight for _, tight, _ in footprints])
     spots: dict[str, tuple[float, float, float]] = {}
-    for p, (x, y), (_, shift) in zip(top, laid, footprints):
+    for p, (x, y), (_, _, shift) in zip(top, laid, footprints):
         if p.name in positions:
             x, y = positions[p.name]
             bearing = math.atan2(y, x)

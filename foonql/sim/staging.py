@@ -218,14 +218,16 @@ def stage(units: Sequence[FunctionalUnit], skills: Sequence[str | None], reasons
 
 def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
            counter: tuple[float, float, float, float] = (-math.inf, math.inf, -math.inf, math.inf),
-           ) -> list[tuple[float, float]]:
+           tight: Sequence[float] | None = None) -> list[tuple[float, float]]:
     """Table positions (x, y) for bodies of footprint ``radii``, in front of the arm, none overlapping.
 
     Candidates lie on arcs 0.36-0.64 m from the arm's base, between -60 and
     60 degrees and at least 0.25 m in front of it; each body takes the first
     candidate at least :data:`LAYOUT_GAP` clear of the bodies already placed,
     trying the nearest arcs and the middle first. When none of those is clear
-    (a crowded counter), the wider workspace is tried: arcs every 3 cm from
+    (a crowded counter), the wider workspace is tried, with each body's
+    ``tight`` radius (a round body's own circle, where ``radii`` may be its
+    bounding box's, which leaves the hand room beside it): arcs every 3 cm from
     0.28 to 0.7 m, every 2.5 degrees between -100 and 100, inside the ``counter`` (x from, x to, y from, y to,
     metres; the arm reaches all of it from above), and only when that is full
     too the most clear of those; there a body goes where the arm works best
@@ -238,15 +240,16 @@ def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
     rings = (0.46, 0.52, 0.4, 0.58, 0.36, 0.64)
     grid = _arcs(rings, 60, 0.25)
     wide = _arcs(tuple(0.28 + 0.03 * k for k in range(15)), 100, -math.inf, 2.5)
-    placed: list[tuple[float, float, float]] = []
-    for index, radius in enumerate(radii):
+    tight = radii if tight is None else tight
+    placed: list[tuple[float, float, float, float]] = []
+    for index, (radius, close) in enumerate(zip(radii, tight)):
         partner = partners[index] if index < len(partners) else None
         if partner is None:
             def preference(c: tuple[float, float]) -> tuple:
                 return (abs(math.atan2(c[1], c[0])), min(range(len(rings)),
                                                            key=lambda k: abs(rings[k] - math.hypot(*c))))
         else:
-            px, py, pr = placed[partner]
+            px, py, pr, _ = placed[partner]
             arc, angle = math.hypot(px, py), math.atan2(py, px)
             step = (pr + radius + 0.06) / arc
             aims = [(arc * math.cos(angle + side * step), arc * math.sin(angle + side * step)) for side in (1, -1)]
@@ -254,20 +257,21 @@ def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
             def preference(c: tuple[float, float]) -> tuple:
                 return (min(math.dist(c, aim) for aim in aims) + max(0.0, math.hypot(*c) - _SIDE_REACH),)
 
-        def clearance(xy: tuple[float, float]) -> float:
-            return min((math.dist(xy, (px, py)) - radius - pr for px, py, pr in placed), default=1.0)
+        def clearance(xy: tuple[float, float], crowded: bool = False) -> float:
+            return min((math.dist(xy, (px, py)) - (close + pc if crowded else radius + pr)
+                        for px, py, pr, pc in placed), default=1.0)
 
         candidates = sorted(grid, key=preference)
         spot = next((xy for xy in candidates if clearance(xy) >= LAYOUT_GAP), None)
         if spot is None:
-            candidates = sorted((xy for xy in wide if counter[0] + radius <= xy[0] <= counter[1] - radius
-                                 and counter[2] + radius <= xy[1] <= counter[3] - radius),
+            candidates = sorted((xy for xy in wide if counter[0] + close <= xy[0] <= counter[1] - close
+                                 and counter[2] + close <= xy[1] <= counter[3] - close),
                                 key=preference if partner is not None else _comfort)
-            spot = next((xy for xy in candidates if clearance(xy) >= LAYOUT_GAP), None) or \
-                max(candidates, key=clearance)
+            spot = next((xy for xy in candidates if clearance(xy, True) >= LAYOUT_GAP), None) or \
+                max(candidates, key=lambda xy: clearance(xy, True))
         x, y = spot
-        placed.append((x, y, radius))
-    return [(x, y) for x, y, _ in placed]
+        placed.append((x, y, radius, close))
+    return [(x, y) for x, y, _, _ in placed]
 
 
 def _comfort(xy: tuple[float, float]) -> float:
