@@ -607,7 +607,7 @@ class StepExecutor:
         """
         positions = []
         for target in targets:
-            self.arm.command(self.arm.solve(target))
+            self.arm.command(self.arm.track(target))
             self.scene.step(self.substeps)
             if record:
                 self.planned.append(target.position)

@@ -16,12 +16,14 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
 import pybullet as pb
 import pybullet_data
 
 from foonql.errors import SimulationError
 
-__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "HAND_LINKS", "REACH_TOLERANCE"]
+__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "HAND_LINKS", "REACH_TOLERANCE", "DLS_STEPS", "DLS_DAMPING",
+           "DLS_ROTATION_WEIGHT", "DLS_ROTATION_TOLERANCE"]
 
 HOME_POSTURE = (0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785)
 REACH_TOLERANCE = 0.03
@@ -33,6 +35,17 @@ HAND_LINKS = (6, 7, 8, 9, 10)
 """The links of the wrist, hand and fingers: the ones that come near what the arm works on."""
 _ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 _FINGER_OPEN = 0.04
+_FINGER_STATE = (_FINGER_OPEN, _FINGER_OPEN)
+_ZEROS = [0.0] * 9
+DLS_STEPS = 3
+"""Damped-least-squares steps :meth:`PandaArm.track` takes before it falls back to pybullet's solver."""
+DLS_DAMPING = 0.02
+"""The damping (lambda) of the damped-least-squares step."""
+DLS_ROTATION_WEIGHT = 0.3
+"""Metres per radian: how much a rotation error counts against a position error in the step."""
+DLS_ROTATION_TOLERANCE = 0.01
+"""Radians by which a tracked orientation may miss its target."""
+_DAMPING = DLS_DAMPING ** 2 * np.eye(6)
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,6 +88,9 @@ class PandaArm:
         self.lower = [low for low, _ in limits]
         self.upper = [high for _, high in limits]
         self.ranges = [high - low for low, high in limits]
+        self._lower, self._upper = np.array(self.lower[:7]), np.array(self.upper[:7])
+        self.commanded: list[float] = list(HOME_POSTURE)
+        """The joint angles last commanded (where :meth:`track` starts from)."""
         self.links = tuple(range(-1, pb.getNumJoints(self.body, physicsClientId=client)))
         self._constraint: int | None = None
         self.held: int | None = None
@@ -121,6 +137,46 @@ class PandaArm:
             angles = self._ik(target, angles, iterations)
         self._restore(saved)
         return angles
+
+    def track(self, target: Pose, tolerance: float = 0.002) -> list[float]:
+        """Joint angles for ``target`` by damped least squares from the last commanded angles (a tracking step).
+
+        Consecutive samples of a path lie millimetres apart, so a step or
+        two of ``dq = J^T (J J^T + lambda^2 I)^-1 e`` from the previous
+        command (:data:`DLS_DAMPING`; J the grasp frame's Jacobian from
+        pybullet, e its position error and :data:`DLS_ROTATION_WEIGHT` times
+        its rotation error) meets it, within the joint limits, for a third of
+        the cost of pybullet's solver; when :data:`DLS_STEPS` steps leave it
+        more than ``tolerance`` metres or :data:`DLS_ROTATION_TOLERANCE` rad
+        away, :meth:`solve` is used instead. The joints are put back as they
+        were.
+        """
+        saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
+        angles = np.array(self.commanded)
+        goal, (gx, gy, gz, gw) = np.array(target.position), target.orientation
+        met = False
+        for step in range(DLS_STEPS + 1):
+            self._set_joints(angles)
+            state = pb.getLinkState(self.body, _GRASP_LINK, computeForwardKinematics=True, physicsClientId=self.client)
+            x, y, z, w = state[5]
+            # the rotation from the hand's orientation to the target's: q_goal * conj(q_hand), as a rotation vector
+            rw = gw * w + gx * x + gy * y + gz * z
+            rotation = np.array((-gw * x + gx * w - gy * z + gz * y, -gw * y + gy * w - gz * x + gx * z,
+                                 -gw * z + gz * w - gx * y + gy * x)) * (2.0 if rw >= 0.0 else -2.0)
+            offset = goal - state[4]
+            if offset @ offset <= tolerance * tolerance and rotation @ rotation <= DLS_ROTATION_TOLERANCE ** 2:
+                met = True
+                break
+            if step == DLS_STEPS:
+                break
+            linear, angular = pb.calculateJacobian(self.body, _GRASP_LINK, (0.0, 0.0, 0.0), [*angles, *_FINGER_STATE],
+                                                   _ZEROS, _ZEROS, physicsClientId=self.client)
+            jacobian = np.vstack((np.asarray(linear)[:, :7], DLS_ROTATION_WEIGHT * np.asarray(angular)[:, :7]))
+            error = np.concatenate((offset, DLS_ROTATION_WEIGHT * rotation))
+            change = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + _DAMPING, error)
+            angles = np.clip(angles + change, self._lower, self._upper)
+        self._restore(saved)
+        return angles.tolist() if met else self.solve(target)
 
     def solve_from_home(self, target: Pose, refinements: int = 6) -> tuple[list[float], float]:
         """Joint angles for ``target`` solved from the home posture, and by how much they miss it (m).
@@ -187,6 +243,7 @@ class PandaArm:
 
     def command(self, angles: Sequence[float]) -> None:
         """Drive the arm joints towards ``angles`` by position control."""
+        self.commanded = list(angles)
         pb.setJointMotorControlArray(self.body, _ARM, pb.POSITION_CONTROL, targetPositions=list(angles),
                                      forces=_ARM_FORCES, positionGains=[0.3] * 7,
                                      physicsClientId=self.client)
