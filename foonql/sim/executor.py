@@ -98,14 +98,15 @@ _EXACT = ("scoop",)
 
 @dataclass(frozen=True, slots=True)
 class _Plan:
-    """A grasp's plan: the hand ``poses`` to reach, the moved body's poses while ``carried`` to its lift and
-    ``moving`` along the motion (at motion ``samples`` of ``count``)."""
+    """A grasp's plan: the hand ``poses`` to reach (each in one of the named ``stages``), the moved body's
+    poses while ``carried`` to its lift and ``moving`` along the motion (at motion ``samples`` of ``count``)."""
 
     poses: list[Pose]
     carried: list[Pose]
     moving: list[Pose]
     samples: list[int]
     count: int
+    stages: list[str]
 
 
 def _pose_of(sample: np.ndarray) -> Pose:
@@ -261,15 +262,18 @@ class StepExecutor:
         held = grasp.start.compose(grasp.frame_in_body) if task.skill in TOOL_SKILLS else grasp.start
         to_hand = held.inverse().compose(frame)
         poses = [frame.compose(Pose((0.0, 0.0, -_APPROACH))), frame]
+        stages = ["over the grasp", "the grasp"]
         carried: list[Pose] = []
         if grasp.lift is not None:
             held = grasp.lift
-            poses.append(held.compose(to_hand))
             here = hand or frame
-            for leg in self._transit_legs(here, poses[-1]):
+            for leg in self._transit_legs(here, held.compose(to_hand)):
                 line = self.line_poses(leg, _CHECK_STEP, here)
-                carried += [each.compose(body_in_hand) for each in (*line[4::5], line[-1])]
+                poses += line[4::5]
                 here = leg
+            poses.append(held.compose(to_hand))
+            carried = [each.compose(body_in_hand) for each in poses[2:]]
+            stages += ["the carry"] * (len(carried) - 1) + ["the lift"]
         path = self._trajectory(motion, task, held)
         if lift is not None:
             path[:, 2] += lift
@@ -277,7 +281,8 @@ class StepExecutor:
         frames = [_pose_of(path[k]) for k in samples]
         to_body = grasp.frame_in_body.inverse()
         return _Plan(poses + [each.compose(to_hand) for each in frames], carried,
-                     [each.compose(to_body) for each in frames], samples, len(path))
+                     [each.compose(to_body) for each in frames], samples, len(path),
+                     stages + ["the motion"] * len(frames))
 
     def _clear_plan(self, motion: str, task: SceneTask, grasp: Grasp, clearance: Clearance,
                     hand: Pose | None) -> tuple[_Plan, np.ndarray | None, Grasp] | Hit:
@@ -330,7 +335,7 @@ class StepExecutor:
         the hit that blocked a reachable one: a pose that failed the check
         is never driven.
         """
-        best = (math.inf, 0, 0)
+        best = (math.inf, "", 0, 0)
         blocked: str | None = None
         grasps = self.grasping.grasps(task, pose)
         if hand is not None:
@@ -362,14 +367,14 @@ class StepExecutor:
             if miss <= REACH_TOLERANCE:
                 blocked = blocked or min(touched, key=lambda hit: hit.gap).describe("the hand")
                 continue
-            best = min(best, (miss, where, len(poses)))
-        miss, where, count = best
+            offset = 2 if hand is not None else 0
+            best = min(best, (miss, plan.stages[where + offset], where, len(poses)))
+        miss, stage, where, count = best
         figures = {**({"reach_miss_m": round(miss, 4)} if miss < math.inf else {}), "grasps_tried": len(grasps)}
         if blocked is not None and miss == math.inf:
             return Outcome(False, figures, f"no clear path: no grasp of {len(grasps)} passes clear, {blocked} "
                                            f"(clearance {CLEARANCE} m)")
-        stage = ("over the grasp", "the grasp", "the lift")[where] if where < 2 + (grasps[0].lift is not None) \
-            else f"the motion ({where} of {count} key poses)"
+        stage = f"{stage} ({where} of {count} key poses)" if stage in ("the carry", "the motion") else stage
         note = f"; others are blocked: {blocked}" if blocked is not None else ""
         return Outcome(False, figures,
                        f"out of reach: no grasp of {len(grasps)} reaches every key pose, the best misses "

@@ -11,6 +11,7 @@ import pytest
 
 from foonql.formats import parse_foon, read_foon
 from foonql.sim import executor, processes, simulate_task_sequence, skills
+from foonql.sim.clearance import Clearance
 from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
@@ -96,6 +97,7 @@ def test_a_body_outside_the_step_is_knocked_by_the_carried_pitcher(monkeypatch):
         return result
 
     monkeypatch.setattr(executor.StepExecutor, "_run", measuring)
+    monkeypatch.setattr(Clearance, "held_hits", lambda self, poses: [])  # a plan blind to the cup goes through it
     positions = {"pitcher": (0.45, 0.22), "drinking glass": (0.45, -0.05), "cup": (0.40, 0.14)}
     (step,) = simulate_task_sequence(list(parse_foon(POUR_PAST_A_CUP).units), positions=positions).steps
     assert step.objects == ("pitcher", "water", "drinking glass", "cup")
