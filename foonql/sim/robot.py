@@ -46,6 +46,7 @@ DLS_ROTATION_WEIGHT = 0.3
 DLS_ROTATION_TOLERANCE = 0.01
 """Radians by which a tracked orientation may miss its target."""
 _DAMPING = DLS_DAMPING ** 2 * np.eye(6)
+_REACH_DLS_STEPS = 5
 
 
 @dataclass(frozen=True, slots=True)
@@ -142,20 +143,30 @@ class PandaArm:
         """Joint angles for ``target`` by damped least squares from the last commanded angles (a tracking step).
 
         Consecutive samples of a path lie millimetres apart, so a step or
-        two of ``dq = J^T (J J^T + lambda^2 I)^-1 e`` from the previous
-        command (:data:`DLS_DAMPING`; J the grasp frame's Jacobian from
-        pybullet, e its position error and :data:`DLS_ROTATION_WEIGHT` times
-        its rotation error) meets it, within the joint limits, for a third of
-        the cost of pybullet's solver; when :data:`DLS_STEPS` steps leave it
-        more than ``tolerance`` metres or :data:`DLS_ROTATION_TOLERANCE` rad
-        away, :meth:`solve` is used instead. The joints are put back as they
-        were.
+        two of :meth:`_dls` from the previous command meets the target for
+        a third of the cost of pybullet's solver; when :data:`DLS_STEPS`
+        steps leave it more than ``tolerance`` metres or
+        :data:`DLS_ROTATION_TOLERANCE` rad away, :meth:`solve` is used
+        instead. The joints are put back as they were.
         """
         saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
-        angles = np.array(self.commanded)
+        angles, met = self._dls(target, self.commanded, DLS_STEPS, tolerance)
+        self._restore(saved)
+        return angles if met else self.solve(target)
+
+    def _dls(self, target: Pose, start: Sequence[float], steps: int, tolerance: float) -> tuple[list[float], bool]:
+        """Up to ``steps`` damped-least-squares steps from ``start`` towards ``target``; the angles, and whether they meet it.
+
+        Each step is ``dq = J^T (J J^T + lambda^2 I)^-1 e`` (:data:`DLS_DAMPING`;
+        J the grasp frame's Jacobian from pybullet, e its position error and
+        :data:`DLS_ROTATION_WEIGHT` times its rotation error), clipped to the
+        joint limits. The target is met within ``tolerance`` metres and
+        :data:`DLS_ROTATION_TOLERANCE` rad. The joints are left at the last
+        angles tried (the caller puts them back).
+        """
+        angles = np.array(start, dtype=float)
         goal, (gx, gy, gz, gw) = np.array(target.position), target.orientation
-        met = False
-        for step in range(DLS_STEPS + 1):
+        for step in range(steps + 1):
             self._set_joints(angles)
             state = pb.getLinkState(self.body, _GRASP_LINK, computeForwardKinematics=True, physicsClientId=self.client)
             x, y, z, w = state[5]
@@ -165,9 +176,8 @@ class PandaArm:
                                  -gw * z + gz * w - gx * y + gy * x)) * (2.0 if rw >= 0.0 else -2.0)
             offset = goal - state[4]
             if offset @ offset <= tolerance * tolerance and rotation @ rotation <= DLS_ROTATION_TOLERANCE ** 2:
-                met = True
-                break
-            if step == DLS_STEPS:
+                return angles.tolist(), True
+            if step == steps:
                 break
             linear, angular = pb.calculateJacobian(self.body, _GRASP_LINK, (0.0, 0.0, 0.0), [*angles, *_FINGER_STATE],
                                                    _ZEROS, _ZEROS, physicsClientId=self.client)
@@ -175,8 +185,7 @@ class PandaArm:
             error = np.concatenate((offset, DLS_ROTATION_WEIGHT * rotation))
             change = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + _DAMPING, error)
             angles = np.clip(angles + change, self._lower, self._upper)
-        self._restore(saved)
-        return angles.tolist() if met else self.solve(target)
+        return angles.tolist(), False
 
     def solve_from_home(self, target: Pose, refinements: int = 6) -> tuple[list[float], float]:
         """Joint angles for ``target`` solved from the home posture, and by how much they miss it (m).
@@ -201,7 +210,8 @@ class PandaArm:
 
         The first two targets (a grasp's approach and the grasp) are solved
         as :meth:`solve_from_home` does, each next one warm-started from the previous solution (as the arm would
-        move through them) and refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
+        move through them): damped-least-squares steps (:meth:`_dls`), and
+        where those do not meet it pybullet's solver, refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
         disturbed. ``probe(index)`` is called with the joints at each
         target's solution (to check what the arm would touch there). Returns
         the largest distance between a target and the grasp frame at its
@@ -210,6 +220,12 @@ class PandaArm:
         saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
         angles, worst, where = list(HOME_POSTURE), 0.0, 0
         for index, target in enumerate(targets):
+            if index > 1:  # near the previous one: damped least squares first
+                angles, met = self._dls(target, angles, _REACH_DLS_STEPS, 0.003)
+                if met:
+                    if probe is not None:
+                        probe(index)
+                    continue
             for _ in range(refinements if index > 1 else 6):  # the approach and the grasp: as solve_from_home
                 angles = self._ik(target, angles if index else HOME_POSTURE, 20 if index > 1 else 50)
                 self._set_joints(angles)
