@@ -67,7 +67,7 @@ from foonql.sim.scene import KitchenScene
 from foonql.sim.skills import key_constraints, stroke_start
 from foonql.sim.staging import SceneTask, StagedStep
 
-__all__ = ["STEP_FAILURES", "TRANSIT_SPEED", "CARRY_SPEED", "StepExecutor"]
+__all__ = ["STEP_FAILURES", "TRANSIT_SPEED", "CARRY_SPEED", "CARRY_TOLERANCE", "StepExecutor"]
 
 TRANSIT_SPEED = 0.5
 """Speed of the arm's transit moves, in m/s."""
@@ -90,6 +90,8 @@ _PLACING = ("pick-and-place", *LID_SKILLS)
 _PINNED = (*_PLACING, "crack", "squeeze")
 """Skills whose motion ends where the body is put down (or broken over its container): a lift never moves that end."""
 _LIFT_ROUNDS = 4
+CARRY_TOLERANCE = 0.08
+"""Metres by which inverse kinematics may miss a pose of the carry to a lift (a transit, not a FOON motion's pose)."""
 _CHECK_STEP = 0.4
 """Metres per 10 ms at which a carry is sampled for the clearance check (every fifth of these: 2 cm apart)."""
 _EXACT = ("scoop",)
@@ -335,7 +337,7 @@ class StepExecutor:
         the hit that blocked a reachable one: a pose that failed the check
         is never driven.
         """
-        best = (math.inf, "", 0, 0)
+        best = (math.inf, math.inf, "", 0, 0, REACH_TOLERANCE)
         blocked: str | None = None
         grasps = self.grasping.grasps(task, pose)
         if hand is not None:
@@ -349,27 +351,32 @@ class StepExecutor:
                 blocked = blocked or cleared.describe(f"the carried {task.moved!r}")
                 continue
             plan, lift, grasp = cleared
-            poses = plan.poses[2 if hand is not None else 0:]
+            offset = 2 if hand is not None else 0
+            poses, stages = plan.poses[offset:], plan.stages[offset:]
             touched: list[Hit] = []
+            misses: list[float] = []
 
             def probe(index: int) -> None:
                 hit = clearance.hand_hit(self.arm.body, index)
                 if hit is not None:
                     touched.append(hit)
+                misses.append(math.dist(self.arm.hand_pose().position, poses[index].position))
 
-            miss, where = self.arm.reach(poses, probe=probe)
+            self.arm.reach(poses, probe=probe)
+            tolerances = [CARRY_TOLERANCE if stage == "the carry" else REACH_TOLERANCE for stage in stages]
+            where = max(range(len(poses)), key=lambda k: misses[k] / tolerances[k])
             touched = [hit for hit in touched if hit.gap < -BLOCKING_DEPTH]
-            if miss <= REACH_TOLERANCE and not touched:
-                figures = {"reach_miss_m": round(miss, 4), "grasps_tried": tried}
+            if misses[where] <= tolerances[where] and not touched:
+                figures = {"reach_miss_m": round(max(misses), 4), "grasps_tried": tried}
                 if lift is not None:
                     figures["lifted_m"] = round(float(lift.max()), 3)
                 return grasp, figures, lift
-            if miss <= REACH_TOLERANCE:
+            if misses[where] <= tolerances[where]:
                 blocked = blocked or min(touched, key=lambda hit: hit.gap).describe("the hand")
                 continue
-            offset = 2 if hand is not None else 0
-            best = min(best, (miss, plan.stages[where + offset], where, len(poses)))
-        miss, stage, where, count = best
+            best = min(best, (misses[where] / tolerances[where], misses[where], stages[where], where, len(poses),
+                              tolerances[where]))
+        _, miss, stage, where, count, tolerance = best
         figures = {**({"reach_miss_m": round(miss, 4)} if miss < math.inf else {}), "grasps_tried": len(grasps)}
         if blocked is not None and miss == math.inf:
             return Outcome(False, figures, f"no clear path: no grasp of {len(grasps)} passes clear, {blocked} "
@@ -378,7 +385,7 @@ class StepExecutor:
         note = f"; others are blocked: {blocked}" if blocked is not None else ""
         return Outcome(False, figures,
                        f"out of reach: no grasp of {len(grasps)} reaches every key pose, the best misses "
-                       f"{stage} by {miss:.3f} m (tolerance {REACH_TOLERANCE} m){note}")
+                       f"{stage} by {miss:.3f} m (tolerance {tolerance} m){note}")
 
     def _execute(self, motion: str, task: SceneTask) -> Outcome:
         scene, arm = self.scene, self.arm
