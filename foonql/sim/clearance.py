@@ -82,10 +82,13 @@ class Clearance:
                  if obj.body is not None and not obj.spec.is_pourable and name != moved and name not in siblings}
         near_moved = self._touching(self.body, rigid) | self._resting_in(moved, rigid)
         beside = self._touching(self.body, rigid, CLEARANCE + 0.005) - near_moved
-        target_body = scene.objects[target].body if target in scene.objects else None
-        near_target = self._stacked_on(target_body, rigid) | self._resting_in(target, rigid) \
-            if target_body is not None else set()
-        group = ({target_body} | near_target) - near_moved
+        parts = (*scene.objects[target].pieces, target) if target in scene.objects else ()  # a cut target: its pieces
+        group: set[int] = set()
+        for part in parts:
+            body = scene.objects[part].body
+            if body is not None:
+                group |= {body} | self._stacked_on(body, rigid) | self._resting_in(part, rigid)
+        group -= near_moved
         self.group = group
         """The target and what touches or rests in it (the hand passes through these during the step)."""
         self.allowed: dict[int, float] = {}
