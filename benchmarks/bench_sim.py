@@ -6,7 +6,11 @@ The 10-step task runs 5 times (the runs are alike; this shared machine's speed i
 not): the median ratio of simulated seconds per wall second and per CPU second of
 the process (the second is stable on a loaded machine), with the slowest and
 fastest run, and the share of CPU time in pybullet's stepping and inverse
-kinematics (a profiled sixth run). Prints the figures; asserts nothing.
+kinematics (a profiled sixth run). The baseline, run 3 times in the same process
+between those runs, tracks each sample with pybullet's solver
+(``PandaArm.solve``) instead of the damped-least-squares step
+(``PandaArm.track``); its median is printed beside, with the ratio. Prints the
+figures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ sys.path.insert(0, str(ROOT))
 from foonql.formats import read_foon  # noqa: E402
 from foonql.kb import recipes_dir  # noqa: E402
 from foonql.motion import default_library  # noqa: E402
+from foonql.sim.robot import PandaArm  # noqa: E402
 from foonql.sim import (  # noqa: E402
     KitchenScene,
     build_kitchen,
@@ -34,6 +39,7 @@ from foonql.sim import (  # noqa: E402
 
 RECIPES = recipes_dir()
 RUNS = 5
+BASELINE_RUNS = 3
 
 
 def main() -> None:
@@ -49,11 +55,19 @@ def main() -> None:
             setups.append(time.perf_counter() - start)
     print(f"scene set-up ({len(staging.placements)} objects, arm, table, 0.3 s of settling): "
           f"best {min(setups):.3f} s, worst {max(setups):.3f} s")
-    runs, cpu = [], []
-    for _ in range(RUNS):
+    runs, cpu, baseline = [], [], []
+    for index in range(RUNS):
         start = time.process_time()
         runs.append(simulate_task_sequence(units, library=library, shapes=shapes))
         cpu.append(time.process_time() - start)
+        if index < BASELINE_RUNS:
+            tracking, PandaArm.track = PandaArm.track, lambda arm, target, tolerance=0.002: arm.solve(target)
+            try:
+                start = time.process_time()
+                old = simulate_task_sequence(units, library=library, shapes=shapes)
+                baseline.append(old.sim_time / (time.process_time() - start))
+            finally:
+                PandaArm.track = tracking
     run = runs[0]  # the runs are alike (one seed): only their wall and CPU times differ
     statuses = {status: run.count(status) for status in ("done", "failed", "not simulated")}
     ratios = sorted(each.speed_ratio for each in runs)
@@ -63,6 +77,10 @@ def main() -> None:
     print(f"  per wall second: {statistics.median(ratios):.1f}x real time (slowest run {ratios[0]:.1f}x, fastest {ratios[-1]:.1f}x)")
     print(f"  per CPU second:  {statistics.median(per_cpu):.1f}x real time (slowest run {per_cpu[0]:.1f}x, "
           f"fastest {per_cpu[-1]:.1f}x); {statuses}")
+    baseline.sort()
+    print(f"  baseline (pybullet's solver per sample, {BASELINE_RUNS} runs): {statistics.median(baseline):.1f}x per CPU second "
+          f"({baseline[0]:.1f}-{baseline[-1]:.1f}x); the damped-least-squares step runs "
+          f"{statistics.median(per_cpu) / statistics.median(baseline):.2f} times as fast")
     for number, step in enumerate(run.steps, 1):
         if step.status != "done":
             print(f"  step {number} {step.motion}: {step.status}: {step.reason}")
