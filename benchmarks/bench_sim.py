@@ -7,10 +7,9 @@ not): the median ratio of simulated seconds per wall second and per CPU second o
 the process (the second is stable on a loaded machine), with the slowest and
 fastest run, and the share of CPU time in pybullet's stepping and inverse
 kinematics (a profiled sixth run). The baseline, run 3 times in the same process
-between those runs, tracks each sample with pybullet's solver
-(``PandaArm.solve``) instead of the damped-least-squares step
-(``PandaArm.track``); its median is printed beside, with the ratio. Prints the
-figures; asserts nothing.
+between those runs, plans every key pose of a grasp with pybullet's solver
+alone (``PandaArm.reach`` without its damped-least-squares steps); its median
+is printed beside, with the ratio. Prints the figures; asserts nothing.
 """
 
 from __future__ import annotations
@@ -61,13 +60,13 @@ def main() -> None:
         runs.append(simulate_task_sequence(units, library=library, shapes=shapes))
         cpu.append(time.process_time() - start)
         if index < BASELINE_RUNS:
-            tracking, PandaArm.track = PandaArm.track, lambda arm, target, tolerance=0.002: arm.solve(target)
+            stepping, PandaArm._dls = PandaArm._dls, lambda arm, target, start, steps, tolerance: (list(start), False)
             try:
                 start = time.process_time()
                 old = simulate_task_sequence(units, library=library, shapes=shapes)
                 baseline.append(old.sim_time / (time.process_time() - start))
             finally:
-                PandaArm.track = tracking
+                PandaArm._dls = stepping
     run = runs[0]  # the runs are alike (one seed): only their wall and CPU times differ
     statuses = {status: run.count(status) for status in ("done", "failed", "not simulated")}
     ratios = sorted(each.speed_ratio for each in runs)
@@ -78,8 +77,8 @@ def main() -> None:
     print(f"  per CPU second:  {statistics.median(per_cpu):.1f}x real time (slowest run {per_cpu[0]:.1f}x, "
           f"fastest {per_cpu[-1]:.1f}x); {statuses}")
     baseline.sort()
-    print(f"  baseline (pybullet's solver per sample, {BASELINE_RUNS} runs): {statistics.median(baseline):.1f}x per CPU second "
-          f"({baseline[0]:.1f}-{baseline[-1]:.1f}x); the damped-least-squares step runs "
+    print(f"  baseline (grasps planned with pybullet's solver alone, {BASELINE_RUNS} runs): {statistics.median(baseline):.1f}x "
+          f"per CPU second ({baseline[0]:.1f}-{baseline[-1]:.1f}x); planned by damped least squares it runs "
           f"{statistics.median(per_cpu) / statistics.median(baseline):.2f} times as fast")
     for number, step in enumerate(run.steps, 1):
         if step.status != "done":

@@ -619,7 +619,7 @@ class StepExecutor:
         """
         positions = []
         for target in targets:
-            self.arm.command(self.arm.track(target))
+            self.arm.command(self.arm.solve(target))
             self.scene.step(self.substeps)
             if record:
                 self.planned.append(target.position)

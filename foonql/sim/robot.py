@@ -4,7 +4,10 @@ Inverse kinematics is pybullet's null-space solver with the arm's joint limits
 (read from the URDF) passed as lower and upper limits and ranges, and the
 current posture as the rest pose, so that consecutive targets give continuous
 joint paths; a solution that misses is refined kinematically (joints set,
-solved again, put back) before it is commanded. Joints are driven by position control. A grasp is a fixed
+solved again, put back) before it is commanded. Planning a grasp's key poses
+(:meth:`PandaArm.reach`) takes each after the grasp from the previous solution
+by our own damped-least-squares steps with pybullet's Jacobian, pybullet's
+solver only where those do not meet it. Joints are driven by position control. A grasp is a fixed
 constraint between the hand's grasp frame and the object, made where the
 object is when the hand closes; collisions between the arm and the held
 object are switched off while it is held and until the hand is clear of it.
@@ -37,16 +40,15 @@ _ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 _FINGER_OPEN = 0.04
 _FINGER_STATE = (_FINGER_OPEN, _FINGER_OPEN)
 _ZEROS = [0.0] * 9
-DLS_STEPS = 3
-"""Damped-least-squares steps :meth:`PandaArm.track` takes before it falls back to pybullet's solver."""
 DLS_DAMPING = 0.02
 """The damping (lambda) of the damped-least-squares step."""
 DLS_ROTATION_WEIGHT = 0.3
 """Metres per radian: how much a rotation error counts against a position error in the step."""
 DLS_ROTATION_TOLERANCE = 0.01
-"""Radians by which a tracked orientation may miss its target."""
+"""Radians by which an orientation reached by damped least squares may miss its target."""
 _DAMPING = DLS_DAMPING ** 2 * np.eye(6)
-_REACH_DLS_STEPS = 5
+DLS_STEPS = 5
+"""Damped-least-squares steps :meth:`PandaArm.reach` takes towards a key pose before it falls back to pybullet's solver."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,8 +92,7 @@ class PandaArm:
         self.upper = [high for _, high in limits]
         self.ranges = [high - low for low, high in limits]
         self._lower, self._upper = np.array(self.lower[:7]), np.array(self.upper[:7])
-        self.commanded: list[float] = list(HOME_POSTURE)
-        """The joint angles last commanded (where :meth:`track` starts from)."""
+
         self.links = tuple(range(-1, pb.getNumJoints(self.body, physicsClientId=client)))
         self._constraint: int | None = None
         self.held: int | None = None
@@ -138,21 +139,6 @@ class PandaArm:
             angles = self._ik(target, angles, iterations)
         self._restore(saved)
         return angles
-
-    def track(self, target: Pose, tolerance: float = 0.002) -> list[float]:
-        """Joint angles for ``target`` by damped least squares from the last commanded angles (a tracking step).
-
-        Consecutive samples of a path lie millimetres apart, so a step or
-        two of :meth:`_dls` from the previous command meets the target for
-        a third of the cost of pybullet's solver; when :data:`DLS_STEPS`
-        steps leave it more than ``tolerance`` metres or
-        :data:`DLS_ROTATION_TOLERANCE` rad away, :meth:`solve` is used
-        instead. The joints are put back as they were.
-        """
-        saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
-        angles, met = self._dls(target, self.commanded, DLS_STEPS, tolerance)
-        self._restore(saved)
-        return angles if met else self.solve(target)
 
     def _dls(self, target: Pose, start: Sequence[float], steps: int, tolerance: float) -> tuple[list[float], bool]:
         """Up to ``steps`` damped-least-squares steps from ``start`` towards ``target``; the angles, and whether they meet it.
@@ -221,7 +207,7 @@ class PandaArm:
         angles, worst, where = list(HOME_POSTURE), 0.0, 0
         for index, target in enumerate(targets):
             if index > 1:  # near the previous one: damped least squares first
-                angles, met = self._dls(target, angles, _REACH_DLS_STEPS, 0.003)
+                angles, met = self._dls(target, angles, DLS_STEPS, 0.003)
                 if met:
                     if probe is not None:
                         probe(index)
@@ -259,7 +245,6 @@ class PandaArm:
 
     def command(self, angles: Sequence[float]) -> None:
         """Drive the arm joints towards ``angles`` by position control."""
-        self.commanded = list(angles)
         pb.setJointMotorControlArray(self.body, _ARM, pb.POSITION_CONTROL, targetPositions=list(angles),
                                      forces=_ARM_FORCES, positionGains=[0.3] * 7,
                                      physicsClientId=self.client)

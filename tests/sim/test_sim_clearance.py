@@ -1,5 +1,5 @@
 """Collision-aware plans: the layout leaves room, a carried body is lifted over what stands in its way,
-a plan that would knock a body is never driven, and the tracking IK step meets its targets."""
+a plan that would knock a body is never driven, and the planning IK's damped-least-squares steps meet their poses."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from foonql.formats import parse_foon
 from foonql.sim import executor, simulate_task_sequence
 from foonql.sim.clearance import CLEARANCE, Clearance, lift_profile
 from foonql.sim.grasping import GraspPlanner
-from foonql.sim.robot import HAND_DOWN, Pose
+from foonql.sim.robot import DLS_STEPS, HAND_DOWN, Pose
 from foonql.sim.scene import KitchenScene
 from foonql.sim.staging import LAYOUT_GAP, layout
 
@@ -100,17 +100,17 @@ def test_a_plan_that_cannot_pass_clear_is_never_driven(monkeypatch):
 
 
 @pytest.mark.sim
-def test_the_tracking_step_meets_a_moving_target_as_pybullet_s_solver_does():
+def test_damped_least_squares_steps_meet_nearby_poses_and_reach_plans_a_path_with_them():
     with KitchenScene() as scene:
         arm = scene.arm
-        path = [Pose((0.45 + 0.1 * math.sin(t / 50), 0.15 * math.cos(t / 70), 0.2),
-                     tuple(pb.getQuaternionFromEuler((math.pi, 0.2 * math.sin(t / 40), t / 200)))) for t in range(200)]
-        arm.reset(arm.solve_from_home(path[0])[0])
-        for target in path:
-            angles = arm.track(target)
-            arm.command(angles)
-            arm.reset(angles)
+        path = [Pose((0.45 + 0.1 * math.sin(t / 10), 0.15 * math.cos(t / 14), 0.2),
+                     tuple(pb.getQuaternionFromEuler((math.pi, 0.2 * math.sin(t / 8), t / 40)))) for t in range(40)]
+        angles = arm.solve_from_home(path[0])[0]
+        for target in path[1:]:  # a few centimetres apart, as a plan's key poses
+            angles, met = arm._dls(target, angles, DLS_STEPS, 0.003)
+            assert met
             assert math.dist(arm.hand_pose().position, target.position) <= 0.003
-        far = Pose((0.3, -0.4, 0.1), HAND_DOWN)  # a jump no few steps can make: pybullet's solver takes over
-        arm.reset(arm.track(far))
-        assert math.dist(arm.hand_pose().position, far.position) <= 0.01
+        far = Pose((0.3, -0.4, 0.1), HAND_DOWN)  # a jump no few steps make: reach falls back to pybullet's solver
+        assert not arm._dls(far, angles, 1, 0.003)[1]
+        miss, _ = arm.reach([path[0], path[0], *path[1:], far])
+        assert miss <= 0.01
