@@ -29,6 +29,7 @@ def test_round_trip_over_foon111(foon111_kb, tmp_path, fmt, suffix):
     assert _details(kb.network()) == _details(foon111_kb.network())
     assert kb.source_files() == foon111_kb.source_files()
     assert kb.triple_count() == foon111_kb.triple_count()
+    assert kb.readings() == foon111_kb.readings()  # every unit as read in each source, at its place there
 
 
 @pytest.mark.parametrize("fmt, suffix", [("foon", "txt"), ("json", "json")])
