@@ -70,13 +70,28 @@ def _counter_top() -> tuple[float, float, float, float]:
     return (cx - hx, cx + hx, cy - hy, cy + hy)
 
 
+def _lay_out(scene: KitchenScene, top: list, settings: list[SceneTask], pours: list[SceneTask],
+             arcs_only: bool) -> list[tuple[float, float]] | None:
+    """Table positions of the top-level placements ``top`` in that order, each poured one beside its partner."""
+    order = {p.name: index for index, p in enumerate(top)}
+    partners: dict[str, int] = {}
+    for task in (*settings, *pours):
+        if task.target in order and task.moved in order:
+            first, second = sorted((task.moved, task.target), key=order.get)
+            partners.setdefault(second, order[first])
+    footprints = [_footprint(scene.shapes.lookup(p.label)) for p in top]
+    return layout([radius for radius, _, _ in footprints], [partners.get(p.name) for p in top], _counter_top(),
+                  [tight for _, tight, _ in footprints], arcs_only)
+
+
 def build_kitchen(scene: KitchenScene, staging: Staging,
                   positions: Mapping[str, tuple[float, float]] | None = None) -> None:
     """Create the staged bodies in ``scene``, laid out on the table, and let them settle.
 
     Pour targets (and what they are set on: a pan's stove) are laid out
     first, then what is poured into them (each beside its target), then the
-    rest, the largest first; utensils lie with their handles
+    rest; when they do not all fit on the arcs in front of the arm, the
+    largest of each of those groups first; utensils lie with their handles
     towards the arm. ``positions`` puts named top-level
     bodies at given table positions (x, y) instead of the layout's (to move
     a target out of reach, say).
@@ -89,17 +104,12 @@ def build_kitchen(scene: KitchenScene, staging: Staging,
                 and step.task.skill == "pick-and-place" and step.task.moved in rank]
     rank.update({task.target: 0 for task in settings})  # a stove the poured-into pan is set on
     rank.update({task.moved: 1 for task in pours if task.moved not in rank})
-    top = sorted((p for p in staging.placements if p.holder is None),
-                 key=lambda p: (rank.get(p.name, 2), -_footprint(scene.shapes.lookup(p.label))[0]))
-    order = {p.name: index for index, p in enumerate(top)}
-    partners: dict[str, int] = {}
-    for task in (*settings, *pours):
-        if task.target in order and task.moved in order:
-            first, second = sorted((task.moved, task.target), key=order.get)
-            partners.setdefault(second, order[first])
+    top = sorted((p for p in staging.placements if p.holder is None), key=lambda p: rank.get(p.name, 2))
+    laid = _lay_out(scene, top, settings, pours, True)
+    if laid is None:  # the arcs are full: the largest first, the rest where the counter has room
+        top.sort(key=lambda p: (rank.get(p.name, 2), -_footprint(scene.shapes.lookup(p.label))[0]))
+        laid = _lay_out(scene, top, settings, pours, False)
     footprints = [_footprint(scene.shapes.lookup(p.label)) for p in top]
-    laid = layout([radius for radius, _, _ in footprints], [partners.get(p.name) for p in top], _counter_top(),
-                  [tight for _, tight, _ in footprints])
     spots: dict[str, tuple[float, float, float]] = {}
     for p, (x, y), (_, _, shift) in zip(top, laid, footprints):
         if p.name in positions:

@@ -218,7 +218,7 @@ def stage(units: Sequence[FunctionalUnit], skills: Sequence[str | None], reasons
 
 def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
            counter: tuple[float, float, float, float] = (-math.inf, math.inf, -math.inf, math.inf),
-           tight: Sequence[float] | None = None) -> list[tuple[float, float]]:
+           tight: Sequence[float] | None = None, arcs_only: bool = False) -> list[tuple[float, float]] | None:
     """Table positions (x, y) for bodies of footprint ``radii``, in front of the arm, none overlapping.
 
     Candidates lie on arcs 0.36-0.64 m from the arm's base, between -60 and
@@ -235,7 +235,8 @@ def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
     earlier that body i is poured into or from: body i then goes beside it on
     the same arc, where the arm holds the poured container from the side
     facing it and tilts it with its wrist (arcs beyond 0.52 m, where a hand
-    held level reaches badly, count against a candidate).
+    held level reaches badly, count against a candidate). With ``arcs_only``
+    a layout that does not fit on the arcs is None.
     """
     rings = (0.46, 0.52, 0.4, 0.58, 0.36, 0.64)
     grid = _arcs(rings, 60, 0.25)
@@ -263,6 +264,8 @@ def layout(radii: Sequence[float], partners: Sequence[int | None] = (),
 
         candidates = sorted(grid, key=preference)
         spot = next((xy for xy in candidates if clearance(xy) >= LAYOUT_GAP), None)
+        if spot is None and arcs_only:
+            return None
         if spot is None:
             candidates = sorted((xy for xy in wide if counter[0] + close <= xy[0] <= counter[1] - close
                                  and counter[2] + close <= xy[1] <= counter[3] - close),
