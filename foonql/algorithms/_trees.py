@@ -6,7 +6,7 @@ from collections.abc import Collection, Iterable, Mapping, Sequence
 
 from foonql.algorithms._index import RetrievalIndex
 
-__all__ = ["supported_order", "firing_order", "prune_order"]
+__all__ = ["supported_order", "fire_units", "prune_order"]
 
 
 def supported_order(
@@ -36,12 +36,12 @@ def supported_order(
     return order
 
 
-def firing_order(
-    index: RetrievalIndex, goal: int, units: Iterable[int], kitchen: Collection[int]
-) -> list[int] | None:
-    """Fire ``units`` from ``kitchen`` as soon as their inputs are there, until ``goal`` is made.
+def fire_units(
+    index: RetrievalIndex, units: Iterable[int], kitchen: Collection[int], goal: int = -1
+) -> tuple[list[int], set[int]]:
+    """Fire ``units`` from ``kitchen`` as soon as their inputs are there (until ``goal`` is made, if given).
 
-    Returns the units fired in order, or None when the goal is never made.
+    Returns the units fired, in order, and the objects then available.
     """
     members = set(units)
     available = set(kitchen)
@@ -60,7 +60,7 @@ def firing_order(
                     missing[consumer] -= 1
                     if missing[consumer] == 0:
                         ready.append(consumer)
-    return order if goal in available else None
+    return order, available
 
 
 def prune_order(

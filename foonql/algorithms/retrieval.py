@@ -53,6 +53,7 @@ from foonql.algorithms._index import (
     default_kitchen,
     unit_cost_function,
 )
+from foonql.algorithms._integer_program import integer_program_order
 from foonql.algorithms._knuth import DerivationCosts, derivation_costs
 from foonql.algorithms._lmcut import LandmarkCuts, LandmarkTask
 from foonql.algorithms._optimal import ProducerOptions, SetSearch, min_set_cost_order
@@ -90,6 +91,10 @@ class TaskTreeRetriever:
         the goal is the landmark-cut lower bound computed.
     additions_budget : int
         Trial kitchens the explanation of an unreachable goal may test.
+    exact_time_limit : float
+        Seconds the integer program (:mod:`foonql.algorithms._integer_program`)
+        may take on a goal the branch and bound leaves unproven at its node
+        limit; 0 returns the best tree of the branch and bound instead.
 
     Examples
     --------
@@ -114,6 +119,7 @@ class TaskTreeRetriever:
         node_limit: int = 20_000,
         quick_node_limit: int = 300,
         additions_budget: int = 2_000,
+        exact_time_limit: float = 60.0,
     ):
         self.index = index
         self.kitchen = default_kitchen(index) if kitchen is None else frozenset(kitchen)
@@ -121,6 +127,7 @@ class TaskTreeRetriever:
         self.node_limit = node_limit
         self.quick_node_limit = quick_node_limit
         self.additions_budget = additions_budget
+        self.exact_time_limit = exact_time_limit
         self._cost = cost
         self._kitchen_keys = {node.key(index.level) for node in self.kitchen}
         self._blockages: dict[int, Blockage] = {}
@@ -165,10 +172,13 @@ class TaskTreeRetriever:
         """LM-cut for ``goal``, on the shared task or on the goal's cone of usable units."""
         if self.landmark_task is not None:
             return self.landmark_task.cuts(goal)
+        return LandmarkTask(self.index, self.kitchen_ids, self.weights, self._usable_cone(goal)).cuts(goal)
+
+    def _usable_cone(self, goal: int) -> list[int]:
+        """The units of the goal's cone whose inputs the kitchen can all make: every unit a tree may hold."""
         makeable = self.derivations.cost
         _, cone_units = self.index.cone(goal, self.kitchen_ids)
-        usable = [unit for unit in cone_units if all(each in makeable for each in self.index.inputs[unit])]
-        return LandmarkTask(self.index, self.kitchen_ids, self.weights, usable).cuts(goal)
+        return [unit for unit in cone_units if all(each in makeable for each in self.index.inputs[unit])]
 
     @cached_property
     def reachability(self) -> Reachability:
@@ -223,6 +233,11 @@ class TaskTreeRetriever:
         found = self._branch_and_bound(goal, found, self.node_limit - found.nodes, landmarks)
         if found.proven:
             return found
+        if self.exact_time_limit > 0.0:
+            found = integer_program_order(self.index, goal, self.kitchen_ids, self.weights,
+                                          self._usable_cone(goal), landmarks, found, self.exact_time_limit)
+            if found.proven:
+                return found
         paper = self._paper(goal)
         if self._set_cost(paper) < found.cost:
             return SetSearch(paper, self._set_cost(paper), False, found.nodes, found.bound)
