@@ -96,7 +96,7 @@ def integer_program_order(
              ([number for number, row in enumerate(rows) for _ in row], [place for row in rows for place, _ in row])),
             shape=(len(rows), len(columns)))
         result = milp(cost, constraints=LinearConstraint(matrix, lower, np.inf), bounds=Bounds(0.0, 1.0),
-                      integrality=np.ones(len(columns)), options={"time_limit": left})
+                      integrality=np.ones(len(columns)), options={"time_limit": left, "mip_rel_gap": 0.0})
         if result.status != 0:  # the time limit, or infeasible (the cone holds no tree: never for a makeable goal)
             dual = getattr(result, "mip_dual_bound", None)
             if dual is not None and np.isfinite(dual):

@@ -82,14 +82,20 @@ def test_the_landmark_cut_bound_never_exceeds_the_optimum(case):
 
 @EXAMPLES
 @given(NETWORKS)
-def test_a_cut_short_search_still_returns_a_valid_tree_never_below_the_optimum(case):
+def test_past_the_node_limit_the_integer_program_finds_the_minimum(case):
+    """Without it, the search cut short still returns a valid tree, never below the optimum."""
     units, kitchen, goal, costs = case
     optimum = brute_force_min_set_cost(units, kitchen, goal, costs)
     if optimum is None:
         return
-    _, results = _retrieve_all(units, kitchen, goal, costs, node_limit=1)
+    _, results = _retrieve_all(units, kitchen, goal, costs, node_limit=1, exact_time_limit=0.0)
     validate_task_tree(results["optimal"])
     assert optimum <= results["optimal"].cost <= min(results["paper"].cost, results["knuth"].cost)
+    _, results = _retrieve_all(units, kitchen, goal, costs, node_limit=1, quick_node_limit=1)
+    tree = results["optimal"]
+    validate_task_tree(tree)
+    assert tree.proven_optimal
+    assert tree.cost == pytest.approx(optimum) and tree.lower_bound == pytest.approx(optimum)
 
 
 @EXAMPLES
