@@ -14,9 +14,12 @@ apart, as "set-up") and runs ``paper`` then ``optimal`` on every goal, one
 right after the other; per-goal wall-clock and CPU milliseconds. Printed per
 round and as the median (lowest-highest) over the rounds, with the ratio of
 ``optimal`` to ``paper`` at each percentile. Targets: p99 <= 50 ms and max
-<= 200 ms for ``optimal``.
+<= 200 ms for ``optimal``. On generated networks a third retriever, ``search``,
+is ``optimal`` without its integer program (the branch and bound alone, its
+best tree returned unproven at the node limit, as before issue 14's last
+round): the baseline for what the proof costs and what it gains.
 
-Run ``python benchmarks/bench_make.py [--rounds 3] [--units N] [--goals 200]``.
+Run ``python benchmarks/bench_make.py [--rounds 3] [--units N [N ...]] [--goals 200]``.
 """
 
 from __future__ import annotations
@@ -70,22 +73,29 @@ def reference_goals() -> tuple | None:
     return index, kitchen, [_reference_node(index, entry["goal"]["searched_node"]) for entry in run["goals"]]
 
 
-def time_goals(index, kitchen, goals) -> dict:
-    """One round: per strategy, per-goal wall and CPU ms, set-up seconds, trees' costs (None if no tree)."""
-    retrievers = {strategy: TaskTreeRetriever(index, kitchen) for strategy in ("paper", "optimal")}
+_STRATEGY = {"paper": "paper", "optimal": "optimal", "search": "optimal"}
+
+
+def time_goals(index, kitchen, goals, search: bool = False) -> dict:
+    """One round: per retriever, per-goal wall and CPU ms, set-up seconds, trees' costs (None if no tree).
+
+    With ``search``, also ``optimal`` without its integer program (``exact_time_limit=0``).
+    """
+    retrievers = {name: TaskTreeRetriever(index, kitchen, exact_time_limit=0.0 if name == "search" else 60.0)
+                  for name in ("paper", "optimal", *(("search",) if search else ()))}
     round_ = {}
-    for strategy, retriever in retrievers.items():
+    for name, retriever in retrievers.items():
         start = time.perf_counter()
         retriever.derivations, retriever.reachability, retriever.needed
-        if strategy == "optimal":
+        if name != "paper":
             retriever.landmark_task  # LM-cut's task and h^max from the kitchen: the same for every goal
-        round_[strategy] = {"setup": time.perf_counter() - start, "wall": [], "cpu": [], "cost": [], "proven": 0}
+        round_[name] = {"setup": time.perf_counter() - start, "wall": [], "cpu": [], "cost": [], "proven": 0}
     for goal in goals:
-        for strategy, retriever in retrievers.items():
-            figures = round_[strategy]
+        for name, retriever in retrievers.items():
+            figures = round_[name]
             wall, cpu = time.perf_counter(), time.process_time()
             try:
-                tree = retriever.retrieve(goal, strategy)
+                tree = retriever.retrieve(goal, _STRATEGY[name])
             except NoTaskTreeError:
                 tree = None
             figures["wall"].append((time.perf_counter() - wall) * 1000)
@@ -110,12 +120,15 @@ def _line(figures: dict, clock: str) -> str:
 def _report(name: str, goals: list, rounds: list[dict]) -> None:
     last = rounds[-1]
     made = sum(cost is not None for cost in last["optimal"]["cost"])
-    cheaper = sum(o < p for o, p in zip(last["optimal"]["cost"], last["paper"]["cost"]) if o is not None)
-    worse = sum(o > p for o, p in zip(last["optimal"]["cost"], last["paper"]["cost"]) if o is not None)
-    print(f"\n{name}: {len(goals)} goals, {made} with a tree; optimal proven {last['optimal']['proven']}/{made},"
-          f" cheaper than paper on {cheaper}, costlier on {worse}")
+    print(f"\n{name}: {len(goals)} goals, {made} with a tree; optimal proven {last['optimal']['proven']}/{made}")
+    baselines = [other for other in ("paper", "search") if other in last]
+    for other in baselines:
+        pairs = [(o, p) for o, p in zip(last["optimal"]["cost"], last[other]["cost"]) if o is not None]
+        print(f"  optimal vs {other}: cheaper on {sum(o < p for o, p in pairs)}, costlier on"
+              f" {sum(o > p for o, p in pairs)}; units in all trees {sum(o for o, _ in pairs):.0f} vs"
+              f" {sum(p for _, p in pairs):.0f}; {other} proven {last[other]['proven']}")
     for number, round_ in enumerate(rounds, 1):
-        for strategy in ("optimal", "paper"):
+        for strategy in round_:
             figures = round_[strategy]
             print(f"  round {number} {strategy:7} ms wall: {_line(figures, 'wall')} | cpu: {_line(figures, 'cpu')}"
                   f" | set-up {figures['setup'] * 1000:.0f} ms")
@@ -123,10 +136,10 @@ def _report(name: str, goals: list, rounds: list[dict]) -> None:
         parts = []
         for label, share in SHARES:
             values = [_percentile(round_["optimal"][clock], share) for round_ in rounds]
-            ratios = [_percentile(round_["optimal"][clock], share) / _percentile(round_["paper"][clock], share)
-                      for round_ in rounds]
-            parts.append(f"{label} {statistics.median(values):.2f} ms ({min(values):.2f}-{max(values):.2f}),"
-                         f" {statistics.median(ratios):.1f}x paper")
+            ratios = ", ".join(
+                f"{statistics.median(_percentile(r['optimal'][clock], share) / _percentile(r[other][clock], share) for r in rounds):.1f}x {other}"
+                for other in baselines)
+            parts.append(f"{label} {statistics.median(values):.2f} ms ({min(values):.2f}-{max(values):.2f}), {ratios}")
         print(f"  optimal, {clock}, median (range) over {len(rounds)} rounds: " + "; ".join(parts))
     for clock in ("wall", "cpu"):
         p99 = statistics.median(_percentile(round_["optimal"][clock], 0.99) for round_ in rounds)
@@ -141,7 +154,7 @@ def _report(name: str, goals: list, rounds: list[dict]) -> None:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--units", type=int, default=0, help="also a generated network of this many units")
+    parser.add_argument("--units", type=int, nargs="*", default=[], help="also generated networks of these sizes")
     parser.add_argument("--goals", type=int, default=200, help="goals sampled in the generated network")
     parser.add_argument("--seed", type=int, default=0)
     options = parser.parse_args(argv)
@@ -157,17 +170,17 @@ def main(argv: list[str] | None = None) -> None:
         _report("reference merged file, their kitchen, their 36 goals", reference_list, theirs)
         _report("both together (issue 14's goal set)", goals + reference_list,
                 [_pooled(one, other) for one, other in zip(foon111, theirs)])
-    if options.units:
+    for size in options.units:
         from benchmarks.generate_network import generate_network
 
-        units, recipe_goals = generate_network(options.units, options.seed)
+        units, recipe_goals = generate_network(size, options.seed)
         start, cpu = time.perf_counter(), time.process_time()
         index = build_index(units)
         print(f"\ngenerated network, {len(index)} units, {len(index.nodes)} objects: index built in "
               f"{time.perf_counter() - start:.2f} s (cpu {time.process_time() - cpu:.2f})")
         sample = random.Random(options.seed).sample(recipe_goals, min(options.goals, len(recipe_goals)))
         _report(f"generated {len(index)} units, {len(sample)} recipe goals", sample,
-                [time_goals(index, None, sample) for _ in range(options.rounds)])
+                [time_goals(index, None, sample, search=True) for _ in range(options.rounds)])
 
 
 if __name__ == "__main__":

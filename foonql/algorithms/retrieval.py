@@ -67,6 +67,7 @@ __all__ = ["STRATEGIES", "TaskTreeRetriever", "retrieve_task_tree"]
 
 STRATEGIES = ("paper", "optimal", "knuth")
 _SHARED_TASK_UNITS = 50_000
+_WHOLE_TASK_SHARE = 0.25
 _GUIDE_SHARE = 0.1
 
 
@@ -159,20 +160,33 @@ class TaskTreeRetriever:
         """The usable units (all inputs makeable) as a delete-free task, ready for LM-cut on any goal.
 
         None on a network of more than 50,000 units: there each goal's LM-cut
-        works on the goal's own cone, which is then far smaller than the network.
+        works on the goal's own cone when that is at most a quarter of the
+        network (:meth:`_landmarks`).
         """
-        if len(self.index) > _SHARED_TASK_UNITS:
-            return None
+        return self._whole_task if len(self.index) <= _SHARED_TASK_UNITS else None
+
+    @cached_property
+    def _whole_task(self) -> LandmarkTask:
         makeable = self.derivations.cost
         usable = [unit for unit, unit_inputs in enumerate(self.index.inputs)
                   if all(each in makeable for each in unit_inputs)]
         return LandmarkTask(self.index, self.kitchen_ids, self.weights, usable)
 
-    def _landmarks(self, goal: int) -> LandmarkCuts:
-        """LM-cut for ``goal``, on the shared task or on the goal's cone of usable units."""
+    def _landmarks(self, goal: int) -> tuple[LandmarkCuts, list[int] | None]:
+        """LM-cut for ``goal``, and the goal's usable cone when it was needed for it.
+
+        On the shared task; above 50,000 units on the goal's cone of usable
+        units, unless that cone holds more than a quarter of the network (as
+        on networks generated with FOON-111's shape, where nearly everything
+        feeds everything): then the shared task is made once and lowered from,
+        far cheaper than a new task per goal.
+        """
         if self.landmark_task is not None:
-            return self.landmark_task.cuts(goal)
-        return LandmarkTask(self.index, self.kitchen_ids, self.weights, self._usable_cone(goal)).cuts(goal)
+            return self.landmark_task.cuts(goal), None
+        cone = self._usable_cone(goal)
+        if len(cone) > _WHOLE_TASK_SHARE * len(self.index):
+            return self._whole_task.cuts(goal), cone
+        return LandmarkTask(self.index, self.kitchen_ids, self.weights, cone).cuts(goal), cone
 
     def _usable_cone(self, goal: int) -> list[int]:
         """The units of the goal's cone whose inputs the kitchen can all make: every unit a tree may hold."""
@@ -226,7 +240,7 @@ class TaskTreeRetriever:
         found = self._branch_and_bound(goal, incumbent, quick)
         if found.proven:
             return found
-        landmarks = self._landmarks(goal)
+        landmarks, cone = self._landmarks(goal)
         guided = self._landmark_guided(goal, landmarks)
         if self._set_cost(guided) < found.cost - 1e-9:
             found = SetSearch(guided, self._set_cost(guided), False, found.nodes, found.bound)
@@ -234,8 +248,9 @@ class TaskTreeRetriever:
         if found.proven:
             return found
         if self.exact_time_limit > 0.0:
+            cone = self._usable_cone(goal) if cone is None else cone
             found = integer_program_order(self.index, goal, self.kitchen_ids, self.weights,
-                                          self._usable_cone(goal), landmarks, found, self.exact_time_limit)
+                                          cone, landmarks, found, self.exact_time_limit)
             if found.proven:
                 return found
         paper = self._paper(goal)

@@ -63,11 +63,12 @@ def test_optimal_costs_equal_an_integer_program_on_the_hardest_foon111_goals(mer
 
 
 def test_lm_cut_on_each_goals_cone_gives_what_the_shared_task_gives(merged, monkeypatch):
-    """Above 50,000 units each goal's LM-cut runs on its own cone: the same trees and bounds."""
+    """Above 50,000 units each goal's LM-cut runs on its own cone (up to a quarter of the network): the same."""
     index, goals = merged
     shared = TaskTreeRetriever(index)
     assert shared.landmark_task is not None
     monkeypatch.setattr(retrieval, "_SHARED_TASK_UNITS", 0)
+    monkeypatch.setattr(retrieval, "_WHOLE_TASK_SHARE", 1.0)
     per_cone = TaskTreeRetriever(index)
     assert per_cone.landmark_task is None
     reachable = [goal for goal in goals if index.object_id(goal) in shared.reachability.available]
