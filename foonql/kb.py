@@ -21,7 +21,7 @@ from foonql.formats import (
     iter_foon_files,
     read_subgraph,
 )
-from foonql.model import FoonNetwork, SourceFile, Subgraph
+from foonql.model import SourceFile, Subgraph
 from foonql.progress import progress
 from foonql.rdf import KnowledgeBase, MergeReport
 from foonql.rdf import open_kb as open_store
@@ -135,28 +135,30 @@ def load(kb: KnowledgeBase, paths: Iterable[str | os.PathLike], *, show_progress
     name_of = source_namer(kb)
 
     def chunks():
-        batch, sources = FoonNetwork(), {}
+        readings, size = {}, 0
         for path in progress(files, len(files), "loading", enabled=show_progress):
             digest = content_digest(path.read_bytes())
             subgraph = read_subgraph(path)
             own = frozenset({subgraph.name})
-            named = frozenset({name_of(subgraph.name, digest)})
-            renamed = _declared_sources(subgraph, name_of, sources)
-            for unit in subgraph.units:
-                batch.add(unit.with_sources(named if unit.sources == own else
-                                            frozenset(renamed.get(source, source) for source in unit.sources)))
+            name = name_of(subgraph.name, digest)
+            declared: dict[str, SourceInfo] = {}
+            renamed = _declared_sources(subgraph, name_of, declared)
             own_units = sum(unit.sources == own for unit in subgraph.units)
             if own_units or not subgraph.units:  # a file whose every unit names its sources is none itself
-                sources[next(iter(named))] = SourceInfo(subgraph.videos, own_units, digest,
-                                                        str(source_iri(subgraph.name, digest)))
-            if len(batch) >= LOAD_CHUNK:
-                yield batch, sources
-                batch, sources = FoonNetwork(), {}
+                declared[name] = SourceInfo(subgraph.videos, own_units, digest, str(source_iri(subgraph.name, digest)))
+            for source, info in declared.items():
+                readings.setdefault(source, (info, []))
+            for unit in subgraph.units:  # a unit is read, as it stands, in each source it names
+                for source in (name,) if unit.sources == own else sorted({renamed[item] for item in unit.sources}):
+                    readings[source][1].append(unit)
+            size += len(subgraph.units)
+            if size >= LOAD_CHUNK:
+                yield readings
+                readings, size = {}, 0
         for path in rdf_files:
-            network, rdf_sources = read_rdf(path)
-            batch.add_all(network)
-            sources.update(rdf_sources)
-        yield batch, sources
+            for name, (info, units) in read_rdf(path).items():
+                readings.setdefault(name, (info, []))[1].extend(units)
+        yield readings
 
     with kb.writing():  # a shared folder store is held from the merge's first check to its last insert
         return merge_stream(kb, chunks())
@@ -227,11 +229,17 @@ def export(kb: KnowledgeBase, fmt: str, path: str | os.PathLike) -> None:
 
 
 def _exported_network(kb: KnowledgeBase) -> Subgraph:
-    """The whole network as one nameless subgraph naming its source files (videos, units read, identity)."""
+    """The whole network as one nameless subgraph naming its source files (videos, units read, identity).
+
+    Its units are the readings (:meth:`KnowledgeBase.readings`): a unit read
+    in two files comes twice, each time as read there, under that file's
+    name and at its place among that file's units, so loading the export
+    gives each reading back as it was, place (``foon:sequence``) included.
+    """
     identities = kb.source_identities()
     files = tuple(SourceFile(name, videos, count, identities.get(name, (None, None))[1])
                   for name, (count, videos) in sorted(kb.source_files().items()))
-    return Subgraph("", tuple(kb.network().units), source_files=files)
+    return Subgraph("", tuple(kb.readings()), source_files=files)
 
 
 def export_text(kb: KnowledgeBase, fmt: str) -> str:
