@@ -23,15 +23,20 @@ Strategies
     ``knuth`` tree, over undominated producers, stopped early when it meets
     the landmark-cut lower bound (:mod:`foonql.algorithms._lmcut`). When the
     search finishes within its node limit the tree is proven minimal
-    (``TaskTree.proven_optimal``); otherwise the best tree met (never
-    costlier than the ``knuth`` and ``paper`` trees) is returned, with the
-    proven ``TaskTree.lower_bound``.
+    (``TaskTree.proven_optimal``); otherwise an integer program over the
+    goal's cone (:mod:`foonql.algorithms._integer_program`, HiGHS) finds and
+    proves it; only past its time limit is the best tree met (never costlier
+    than the ``knuth`` and ``paper`` trees) returned, with the proven
+    ``TaskTree.lower_bound``.
 
 References
 ----------
 D. Paulius, Y. Huang, R. Milton, W. D. Buchanan, J. Sam and Y. Sun,
 "Functional object-oriented network for manipulation learning", IROS 2016.
 D. E. Knuth, "A generalization of Dijkstra's algorithm", IPL 6(1), 1977.
+T. Imai and A. Fukunaga, "On a practical, integer-linear programming model
+for delete-free tasks and its use as a heuristic for cost-optimal planning",
+JAIR 54, 2015.
 T. Bylander, "The computational complexity of propositional STRIPS
 planning", Artificial Intelligence 69, 1994 (optimal delete-free planning is
 NP-hard).
