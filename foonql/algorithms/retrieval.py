@@ -23,15 +23,20 @@ Strategies
     ``knuth`` tree, over undominated producers, stopped early when it meets
     the landmark-cut lower bound (:mod:`foonql.algorithms._lmcut`). When the
     search finishes within its node limit the tree is proven minimal
-    (``TaskTree.proven_optimal``); otherwise the best tree met (never
-    costlier than the ``knuth`` and ``paper`` trees) is returned, with the
-    proven ``TaskTree.lower_bound``.
+    (``TaskTree.proven_optimal``); otherwise an integer program over the
+    goal's cone (:mod:`foonql.algorithms._integer_program`, HiGHS) finds and
+    proves it; only past its time limit is the best tree met (never costlier
+    than the ``knuth`` and ``paper`` trees) returned, with the proven
+    ``TaskTree.lower_bound``.
 
 References
 ----------
 D. Paulius, Y. Huang, R. Milton, W. D. Buchanan, J. Sam and Y. Sun,
 "Functional object-oriented network for manipulation learning", IROS 2016.
 D. E. Knuth, "A generalization of Dijkstra's algorithm", IPL 6(1), 1977.
+T. Imai and A. Fukunaga, "On a practical, integer-linear programming model
+for delete-free tasks and its use as a heuristic for cost-optimal planning",
+JAIR 54, 2015.
 T. Bylander, "The computational complexity of propositional STRIPS
 planning", Artificial Intelligence 69, 1994 (optimal delete-free planning is
 NP-hard).
@@ -53,6 +58,7 @@ from foonql.algorithms._index import (
     default_kitchen,
     unit_cost_function,
 )
+from foonql.algorithms._integer_program import integer_program_order
 from foonql.algorithms._knuth import DerivationCosts, derivation_costs
 from foonql.algorithms._lmcut import LandmarkCuts, LandmarkTask
 from foonql.algorithms._optimal import ProducerOptions, SetSearch, min_set_cost_order
@@ -66,6 +72,7 @@ __all__ = ["STRATEGIES", "TaskTreeRetriever", "retrieve_task_tree"]
 
 STRATEGIES = ("paper", "optimal", "knuth")
 _SHARED_TASK_UNITS = 50_000
+_WHOLE_TASK_SHARE = 0.25
 _GUIDE_SHARE = 0.1
 
 
@@ -90,6 +97,10 @@ class TaskTreeRetriever:
         the goal is the landmark-cut lower bound computed.
     additions_budget : int
         Trial kitchens the explanation of an unreachable goal may test.
+    exact_time_limit : float
+        Seconds the integer program (:mod:`foonql.algorithms._integer_program`)
+        may take on a goal the branch and bound leaves unproven at its node
+        limit; 0 returns the best tree of the branch and bound instead.
 
     Examples
     --------
@@ -114,6 +125,7 @@ class TaskTreeRetriever:
         node_limit: int = 20_000,
         quick_node_limit: int = 300,
         additions_budget: int = 2_000,
+        exact_time_limit: float = 60.0,
     ):
         self.index = index
         self.kitchen = default_kitchen(index) if kitchen is None else frozenset(kitchen)
@@ -121,6 +133,7 @@ class TaskTreeRetriever:
         self.node_limit = node_limit
         self.quick_node_limit = quick_node_limit
         self.additions_budget = additions_budget
+        self.exact_time_limit = exact_time_limit
         self._cost = cost
         self._kitchen_keys = {node.key(index.level) for node in self.kitchen}
         self._blockages: dict[int, Blockage] = {}
@@ -152,23 +165,39 @@ class TaskTreeRetriever:
         """The usable units (all inputs makeable) as a delete-free task, ready for LM-cut on any goal.
 
         None on a network of more than 50,000 units: there each goal's LM-cut
-        works on the goal's own cone, which is then far smaller than the network.
+        works on the goal's own cone when that is at most a quarter of the
+        network (:meth:`_landmarks`).
         """
-        if len(self.index) > _SHARED_TASK_UNITS:
-            return None
+        return self._whole_task if len(self.index) <= _SHARED_TASK_UNITS else None
+
+    @cached_property
+    def _whole_task(self) -> LandmarkTask:
         makeable = self.derivations.cost
         usable = [unit for unit, unit_inputs in enumerate(self.index.inputs)
                   if all(each in makeable for each in unit_inputs)]
         return LandmarkTask(self.index, self.kitchen_ids, self.weights, usable)
 
-    def _landmarks(self, goal: int) -> LandmarkCuts:
-        """LM-cut for ``goal``, on the shared task or on the goal's cone of usable units."""
+    def _landmarks(self, goal: int) -> tuple[LandmarkCuts, list[int] | None]:
+        """LM-cut for ``goal``, and the goal's usable cone when it was needed for it.
+
+        On the shared task; above 50,000 units on the goal's cone of usable
+        units, unless that cone holds more than a quarter of the network (as
+        on networks generated with FOON-111's shape, where nearly everything
+        feeds everything): then the shared task is made once and lowered from,
+        far cheaper than a new task per goal.
+        """
         if self.landmark_task is not None:
-            return self.landmark_task.cuts(goal)
+            return self.landmark_task.cuts(goal), None
+        cone = self._usable_cone(goal)
+        if len(cone) > _WHOLE_TASK_SHARE * len(self.index):
+            return self._whole_task.cuts(goal), cone
+        return LandmarkTask(self.index, self.kitchen_ids, self.weights, cone).cuts(goal), cone
+
+    def _usable_cone(self, goal: int) -> list[int]:
+        """The units of the goal's cone whose inputs the kitchen can all make: every unit a tree may hold."""
         makeable = self.derivations.cost
         _, cone_units = self.index.cone(goal, self.kitchen_ids)
-        usable = [unit for unit in cone_units if all(each in makeable for each in self.index.inputs[unit])]
-        return LandmarkTask(self.index, self.kitchen_ids, self.weights, usable).cuts(goal)
+        return [unit for unit in cone_units if all(each in makeable for each in self.index.inputs[unit])]
 
     @cached_property
     def reachability(self) -> Reachability:
@@ -216,13 +245,19 @@ class TaskTreeRetriever:
         found = self._branch_and_bound(goal, incumbent, quick)
         if found.proven:
             return found
-        landmarks = self._landmarks(goal)
+        landmarks, cone = self._landmarks(goal)
         guided = self._landmark_guided(goal, landmarks)
         if self._set_cost(guided) < found.cost - 1e-9:
             found = SetSearch(guided, self._set_cost(guided), False, found.nodes, found.bound)
         found = self._branch_and_bound(goal, found, self.node_limit - found.nodes, landmarks)
         if found.proven:
             return found
+        if self.exact_time_limit > 0.0:
+            cone = self._usable_cone(goal) if cone is None else cone
+            found = integer_program_order(self.index, goal, self.kitchen_ids, self.weights,
+                                          cone, landmarks, found, self.exact_time_limit)
+            if found.proven:
+                return found
         paper = self._paper(goal)
         if self._set_cost(paper) < found.cost:
             return SetSearch(paper, self._set_cost(paper), False, found.nodes, found.bound)
