@@ -228,6 +228,37 @@ figures.update(p50=at(walls, 0.5), p99=at(walls, 0.99), max=walls[-1], cpu50=at(
 print(json.dumps(figures))
 """
 
+_FOONQL_MAKE = """
+import json, sys, time, pickle
+import foonql
+from foonql.rdf import open_kb
+from foonql.errors import FoonqlError
+from foonql.query.render import render_object
+kb = open_kb(sys.argv[1], create=False)
+session = foonql.Session(kb)
+with open(sys.argv[2], "rb") as file:
+    goals = pickle.load(file)
+walls, cpus, found = [], [], 0
+budget = time.perf_counter() + float(sys.argv[3])
+for goal in goals:
+    if time.perf_counter() > budget:
+        break
+    wall, cpu = time.perf_counter(), time.process_time()
+    try:
+        found += session.run(f"MAKE {render_object(goal)} GIVEN kitchen ;")[0].to_text().split(": ", 1)[-1] \
+            .startswith("found")
+    except FoonqlError:
+        pass
+    walls.append((time.perf_counter() - wall) * 1000)
+    cpus.append((time.process_time() - cpu) * 1000)
+first = walls[0]
+walls, cpus = sorted(walls[1:]) or [first], sorted(cpus[1:]) or [0.0]
+at = lambda values, q: values[min(len(values) - 1, int(q * len(values)))]
+print(json.dumps(dict(first=first, p50=at(walls, 0.5), p99=at(walls, 0.99), cpu50=at(cpus, 0.5), cpu99=at(cpus, 0.99),
+                      goals=len(walls) + 1, found=found, stored=session.runtime.views.stored(),
+                      model_read=kb._network is not None)))
+"""
+
 _CENTRALITY = """
 import sys, time
 from foonql.rdf import open_kb
@@ -296,6 +327,15 @@ def bench_units(units: int, seed: int, load_only: bool = False) -> None:
                   f" {f['p50']:.2f} ms p99 {f['p99']:.1f} ms max {f['max']:.0f} ms wall, p50 {f['cpu50']:.2f} ms"
                   f" p99 {f['cpu99']:.1f} ms CPU, over {f['goals']} goals"
                   f" ({f['unreachable']} unreachable); peak RSS {rss:.2f} GB", flush=True)
+        wall, rss, line = _watched(_python(_FOONQL_MAKE, str(folder), str(goal_file), str(_MAKE_BUDGET)))
+        if line is None:
+            print(f"  FoonQL MAKE: {_or_stopped(None, str)} after {wall:.0f} s", flush=True)
+        else:
+            f = json.loads(line)
+            print(f"  FoonQL MAKE (a session, {'the stored index' if f['stored'] else 'the Python model'};"
+                  f" model read: {f['model_read']}): first {f['first'] / 1000:.1f} s with its set-up, then p50"
+                  f" {f['p50']:.0f} ms p99 {f['p99']:.0f} ms wall, p50 {f['cpu50']:.0f} ms p99 {f['cpu99']:.0f} ms CPU"
+                  f" over {f['goals']} goals ({f['found']} found); peak RSS {rss:.2f} GB", flush=True)
         for level in (1, 3):
             wall, rss, line = _watched(_python(_CENTRALITY, str(folder), str(level)))
             print(f"  centrality L{level} (degree): "

@@ -17,12 +17,18 @@ On a remote endpoint the views MAKE uses (vocabulary, indexes, default
 kitchen, retrievers) are those of the backward cones of the goals asked so
 far (:mod:`foonql.rdf.cone`), fetched by :meth:`StoreViews.fetch_goals`, never
 the whole network: a knowledge base bigger than the client answers MAKE.
+A folder store of at least :data:`STORED_MAKE_UNITS` units answers ``MAKE``
+at level 3 without the Python model of its network too: goals resolve against
+their candidates and those candidates' producers read from the store
+(:func:`foonql.rdf.cone.goal_producers`), the search runs on the network's
+integer arrays kept in the store's folder (:meth:`KnowledgeBase.stored_index`),
+and the units of a tree are read from the store as the network reads them.
 """
 
 from __future__ import annotations
 
 from collections import OrderedDict
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from typing import TYPE_CHECKING
 
 from foonql.algorithms import (
@@ -39,16 +45,20 @@ from foonql.algorithms import (
 from foonql.model import DerivedUnit, FoonNetwork, FunctionalUnit, ItemSubstitution, ObjectNode
 from foonql.query.resolve import Vocabulary
 from foonql.rdf import KnowledgeBase
-from foonql.rdf.cone import Cone, backward_cone, cone_network, cone_nodes, nodes_labelled
+from foonql.rdf.cone import Cone, backward_cone, cone_network, cone_nodes, goal_producers, nodes_labelled, read_units
 from foonql.rdf.derived import read_derived_units
+from foonql.rdf.iris import node_iri
 
 if TYPE_CHECKING:  # imported when first used: WordNet is needed only by substitutes and categories
     from foonql.normalize import Similarity
     from foonql.normalize.categories import Categories
 
-__all__ = ["ANNOTATED", "EXPANSION", "StoreViews"]
+__all__ = ["ANNOTATED", "EXPANSION", "STORED_MAKE_UNITS", "StoreViews"]
 
 _RETRIEVERS = 16
+STORED_MAKE_UNITS = 200_000
+"""Units from which a folder store answers level-3 ``MAKE`` from its stored index, not the Python model
+(which takes about 1.8 GB per 100,000 units)."""
 ANNOTATED = None
 """The network of ``MAKE`` without ``WITH``: the annotated units alone."""
 EXPANSION = "expansion"
@@ -99,31 +109,61 @@ class StoreViews:
         return self.kb.network()
 
     def fetch_goals(self, labels: Iterable[str], level: int) -> None:
-        """On a remote endpoint, fetch the backward cone (at ``level``) of every object node labelled one of ``labels``.
+        """Fetch what resolving goals labelled one of ``labels`` at ``level`` needs, when the network is not read whole.
 
-        Elsewhere nothing: MAKE's views are those of the whole network.
+        On a remote endpoint, their backward cones; on a large folder store
+        (:meth:`stored`), the candidate nodes and their producers. Elsewhere
+        nothing: MAKE's views are those of the whole network.
         """
-        if not self.remote:
+        stored = not self.remote and self.stored()
+        if not (self.remote or stored):
             return
         self._view("cones", lambda: None)  # drop what an earlier store generation fetched
         goals = nodes_labelled(self.kb, labels)
-        goals -= set().union(*(asked for at, asked in self._asked.items() if at <= level))
+        goals -= set().union(*(asked for at, asked in self._asked.items() if at <= level or stored))
         if goals:
-            self.cones.append(backward_cone(self.kb, goals, level))
+            self.cones.append(goal_producers(self.kb, goals) if stored else backward_cone(self.kb, goals, level))
             self._asked.setdefault(level, set()).update(goals)
-            self._forget()
+            if stored:  # the index and retrievers stay: only the goals' vocabulary grew
+                for key in ("cone network", "vocabulary"):
+                    self._views.pop(key, None)
+            else:
+                self._forget()
+
+    def stored(self) -> bool:
+        """Whether level-3 ``MAKE`` runs on the store's kept index (a folder store of many units), not the model."""
+        return self._view("stored", lambda: self.kb.kind != "remote" and self.kb.folder is not None
+                          and self.kb.unit_count() >= STORED_MAKE_UNITS)
+
+    def _cone_network(self) -> FoonNetwork:
+        return self._view("cone network", lambda: cone_network(self.cones))
 
     def _make_network(self) -> FoonNetwork:
         """The network MAKE works in: the cones fetched (remote) or the whole network."""
-        if self.remote:
-            return self._view("cone network", lambda: cone_network(self.cones))
-        return self.kb.network()
+        return self._cone_network() if self.remote else self.kb.network()
 
     def vocabulary(self) -> Vocabulary:
-        """The knowledge base's object nodes (remote: those of the cones fetched), indexed for resolving goals."""
-        if self.remote:
-            return self._view("vocabulary", lambda: Vocabulary(self._make_network(), cone_nodes(self.cones)))
+        """The knowledge base's object nodes (remote or stored: those fetched for goals), indexed for resolving goals."""
+        if self.remote or self.stored():
+            return self._view("vocabulary", lambda: Vocabulary(self._cone_network(), cone_nodes(self.cones)))
         return self._view("vocabulary", lambda: Vocabulary(self.kb.network()))
+
+    def producers_of(self, nodes: Iterable[ObjectNode]) -> Mapping[tuple, list[FunctionalUnit]]:
+        """The units making each of ``nodes`` (among others), by node key: the vocabulary's, or read from a large folder store."""
+        if not self.stored():
+            return self.vocabulary().producers
+        return Vocabulary(goal_producers(self.kb, {str(node_iri(node)) for node in nodes}).network).producers
+
+    def _stored_index(self) -> RetrievalIndex:
+        """The level-3 retrieval index on the store's kept arrays, its units read from the store when a tree takes them."""
+        stored = self.kb.stored_index()
+        labels = set(self.kb.named_select("read_labels"))
+
+        def read(iri: str) -> FunctionalUnit:
+            return next(iter(read_units(self.kb, [iri], labels)))
+
+        return RetrievalIndex(3, stored.store_units(read), stored.nodes, stored.ids, stored.inputs, stored.products,
+                              stored.producers, stored.consumers)
 
     def motion_types(self) -> frozenset[str]:
         """The motion types of the knowledge base's units."""
@@ -175,6 +215,8 @@ class StoreViews:
         if network == EXPANSION:
             return self._view(("index", level, network), lambda: build_index(
                 [*self._make_network().units, *(item.unit for item in self.derived())], level))
+        if level == 3 and self.stored():
+            return self._view(("index", level), self._stored_index)
         return self._view(("index", level), lambda: build_index(self._make_network().units, level))
 
     def substitutes(self, level: int, network: str | None, kitchen: frozenset[ObjectNode],

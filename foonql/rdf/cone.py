@@ -26,13 +26,14 @@ from foonql.rdf.convert import label_numbers, network_from_rows, nodes_from_rows
 from foonql.rdf.iris import object_type_iri
 from foonql.rdf.store import VALUES_BATCH, KnowledgeBase, load_query
 
-__all__ = ["Cone", "backward_cone", "cone_network", "cone_nodes", "nodes_labelled"]
+__all__ = ["Cone", "backward_cone", "goal_producers", "read_units", "cone_network", "cone_nodes", "nodes_labelled"]
 
 _PRODUCERS = {
     3: "SELECT DISTINCT ?unit ?next WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node ; foon:input ?next }}",
     1: "SELECT DISTINCT ?unit ?next WHERE {{ VALUES ?type {{ {values} }} ?node foon:objectType ?type . "
        "?unit foon:output ?node ; foon:input/foon:objectType ?next }}",
 }
+_OUTPUT_OF = "SELECT DISTINCT ?unit WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node }}"
 _NODES_OF_UNITS = "SELECT DISTINCT ?node WHERE {{ VALUES ?unit {{ {values} }} ?unit foon:input|foon:output ?node }}"
 _LABELLED = "SELECT ?node WHERE {{ VALUES ?type {{ {values} }} ?node foon:objectType ?type }}"
 _BY_UNIT = ("units", "occurrences", "sources")
@@ -115,10 +116,30 @@ def backward_cone(kb: KnowledgeBase, goals: Iterable[str], level: int = 3) -> Co
         units.update(unit for unit, _ in found)
         frontier = {item for _, item in found} - seen
         seen |= frontier
+    return _read(fetch, units, goals)
+
+
+def goal_producers(kb: KnowledgeBase, goals: Iterable[str]) -> Cone:
+    """The object nodes ``goals`` (IRIs) and the units that output them: what resolving a goal needs, not its cone."""
+    fetch = _Fetcher(kb)
+    goals = set(goals)
+    return _read(fetch, {row[0] for row in fetch.batched(_OUTPUT_OF, goals)}, goals)
+
+
+def read_units(kb: KnowledgeBase, units: Iterable[str], labels: set[tuple] | None = None) -> FoonNetwork:
+    """The units of IRIs ``units`` as the whole network reads them (first reading, every source).
+
+    ``labels`` are the rows of ``read_labels`` when already at hand (the numbering needs every label).
+    """
+    return cone_network([_read(_Fetcher(kb), set(units), (), labels)])
+
+
+def _read(fetch: _Fetcher, units: set[str], goals: Iterable[str], labels: set[tuple] | None = None) -> Cone:
+    """The rows of the ``read_*`` queries for ``units``, their nodes and the nodes ``goals``."""
     nodes = {row[0] for row in fetch.batched(_NODES_OF_UNITS, units)} | set(goals)
     rows = {name: set(fetch.restricted(f"read_{name}", "unit", units)) for name in _BY_UNIT}
     rows.update({name: set(fetch.restricted(f"read_{name}", "node", nodes)) for name in _BY_NODE})
-    rows["labels"] = set(fetch.select(load_query("read_labels")))
+    rows["labels"] = set(fetch.select(load_query("read_labels"))) if labels is None else labels
     return Cone(rows, fetch.requests, fetch.rows)
 
 

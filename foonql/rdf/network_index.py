@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import os
 from array import array
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from urllib.parse import unquote
@@ -159,6 +159,18 @@ class StoredIndex:
         offsets = self.arrays[f"{side}_offsets"]
         units = np.repeat(np.arange(self.unit_count, dtype=np.int64), np.diff(offsets))
         return units, self.arrays[f"{side}_values"].astype(np.int64)
+
+    def unit_iri(self, unit: int) -> str:
+        """The IRI of unit ``unit``."""
+        return f"{_UNIT}{self.arrays['unit_hash'][unit].decode('ascii')}"
+
+    def store_units(self, read: Callable[[str], FunctionalUnit]) -> Sequence[FunctionalUnit]:
+        """The units as ``read(IRI)`` gives them (the store's own: times, ids, sources), each made on first use.
+
+        For a :class:`~foonql.algorithms.RetrievalIndex` over the arrays whose
+        task trees hold the units as the network reads them, not only their structure.
+        """
+        return _Lazy(self.unit_count, lambda unit: read(self.unit_iri(unit)))
 
     def raw_ids(self) -> np.ndarray:
         """The ids of objects no unit makes (the default kitchen)."""

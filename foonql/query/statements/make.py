@@ -272,7 +272,7 @@ def run_make(op: MakeOp, runtime: Runtime) -> MakeResult:
             if generalised is not None:
                 return MakeResult(op.statement, **found, task_tree=generalised.tree, generalisation=generalised,
                                   categories=views.categories().origin)
-        producers = runtime.views.vocabulary().producers
+        producers = views.producers_of(error.additions)
         made = tuple((node, tuple(sorted({source for unit in producers[node.key()] for source in unit.sources})))
                      for node in error.additions if node.key() in producers)
         return MakeResult(op.statement, **found, missing=error.missing, additions=error.additions,
