@@ -35,6 +35,7 @@ Learning", IROS 2016, Algorithm 1.
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -264,12 +265,22 @@ def merge_stream(kb: KnowledgeBase, chunks: Iterable[Readings]) -> MergeReport:
     def statements() -> Iterator[str]:
         for readings in chunks:
             yield from merge.chunk(readings)
+            gc.collect(1)  # the chunk's young objects only
 
+    # A load makes no reference cycles (none in a load of 10,000 generated units): reference counting
+    # frees what it drops, and the cycle collector would only walk, again and again, what it keeps (the
+    # IRIs written, the caches), at a cost growing with the load (41% of making the statements of
+    # 100,000 units, 12% at 10,000). So during a load it runs on each chunk's young objects only.
+    collecting = gc.isenabled()
+    gc.disable()
     try:
         kb.add_statements(statements())
     except StoreError as error:
         nothing = "" if kb.kind == "remote" else ", nothing changed"
         raise MergeError(f"merge aborted{nothing}: {error}") from error
+    finally:
+        if collecting:
+            gc.enable()
     return MergeReport(
         units_read=merge.units_read,
         units_added=merge.units_added,
