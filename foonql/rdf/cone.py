@@ -11,7 +11,9 @@ At hierarchy level 3 the frontier is of object nodes; at levels 1 and 2 (which
 match nodes by label) it is of object types, a larger cone.
 
 The cone is closed under producers: every unit that makes a node of it is
-in it. So retrieval in the cone finds what it finds in the whole network, and
+in it (at level 3 a unit makes the outputs it does not also take as inputs,
+as retrieval counts them: a knife passing through a cut does not pull in
+every unit that cuts). So retrieval in the cone finds what it finds in the whole network, and
 the cone's input-only nodes are the whole network's among its nodes.
 Standard SPARQL 1.1 only (tested against Oxigraph and Virtuoso).
 """
@@ -29,11 +31,13 @@ from foonql.rdf.store import VALUES_BATCH, KnowledgeBase, load_query
 __all__ = ["Cone", "backward_cone", "goal_producers", "read_units", "cone_network", "cone_nodes", "nodes_labelled"]
 
 _PRODUCERS = {
-    3: "SELECT DISTINCT ?unit ?next WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node ; foon:input ?next }}",
+    3: "SELECT DISTINCT ?unit ?next WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node ; foon:input ?next "
+       "FILTER NOT EXISTS {{ ?unit foon:input ?node }} }}",
     1: "SELECT DISTINCT ?unit ?next WHERE {{ VALUES ?type {{ {values} }} ?node foon:objectType ?type . "
        "?unit foon:output ?node ; foon:input/foon:objectType ?next }}",
 }
-_OUTPUT_OF = "SELECT DISTINCT ?unit WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node }}"
+_OUTPUT_OF = ("SELECT DISTINCT ?unit WHERE {{ VALUES ?node {{ {values} }} ?unit foon:output ?node "
+              "FILTER NOT EXISTS {{ ?unit foon:input ?node }} }}")
 _NODES_OF_UNITS = "SELECT DISTINCT ?node WHERE {{ VALUES ?unit {{ {values} }} ?unit foon:input|foon:output ?node }}"
 _LABELLED = "SELECT ?node WHERE {{ VALUES ?type {{ {values} }} ?node foon:objectType ?type }}"
 _BY_UNIT = ("units", "occurrences", "sources")

@@ -78,6 +78,6 @@ def test_the_cone_is_closed_under_producers_and_smaller_than_the_network(stores)
     units = set(cone.network.units)
     needed = {node for unit in units for node in unit.input_nodes} | {
         node for unit in units for node in unit.output_nodes if node.label == "tomato"}
-    producers = {unit for unit in local.network() if set(unit.output_nodes) & needed}
+    producers = {unit for unit in local.network() if set(unit.products()) & needed}
     assert producers <= units  # every unit making a goal or an input of the cone is in it
     assert 0 < len(units) < len(local.network())
