@@ -251,11 +251,11 @@ for goal in goals:
         pass
     walls.append((time.perf_counter() - wall) * 1000)
     cpus.append((time.process_time() - cpu) * 1000)
-first = walls[0]
-walls, cpus = sorted(walls[1:]) or [first], sorted(cpus[1:]) or [0.0]
-at = lambda values, q: values[min(len(values) - 1, int(q * len(values)))]
-print(json.dumps(dict(first=first, p50=at(walls, 0.5), p99=at(walls, 0.99), cpu50=at(cpus, 0.5), cpu99=at(cpus, 0.99),
-                      goals=len(walls) + 1, found=found, stored=session.runtime.views.stored(),
+first, first_cpu, goals = walls[0], cpus[0], len(walls)
+walls, cpus = sorted(walls[1:]), sorted(cpus[1:])
+at = lambda values, q: values[min(len(values) - 1, int(q * len(values)))] if values else float("nan")
+print(json.dumps(dict(first=first, first_cpu=first_cpu, p50=at(walls, 0.5), p99=at(walls, 0.99), cpu50=at(cpus, 0.5),
+                      cpu99=at(cpus, 0.99), goals=goals, found=found, stored=session.runtime.views.stored(),
                       model_read=kb._network is not None)))
 """
 
@@ -333,7 +333,8 @@ def bench_units(units: int, seed: int, load_only: bool = False) -> None:
         else:
             f = json.loads(line)
             print(f"  FoonQL MAKE (a session, {'the stored index' if f['stored'] else 'the Python model'};"
-                  f" model read: {f['model_read']}): first {f['first'] / 1000:.1f} s with its set-up, then p50"
+                  f" model read: {f['model_read']}): first {f['first'] / 1000:.1f} s wall"
+                  f" ({f['first_cpu'] / 1000:.1f} s CPU) with its set-up, then p50"
                   f" {f['p50']:.0f} ms p99 {f['p99']:.0f} ms wall, p50 {f['cpu50']:.0f} ms p99 {f['cpu99']:.0f} ms CPU"
                   f" over {f['goals']} goals ({f['found']} found); peak RSS {rss:.2f} GB", flush=True)
         for level in (1, 3):
