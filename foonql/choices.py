@@ -23,6 +23,7 @@ __all__ = [
     "CENTRALITY_CONVENTIONS",
     "CENTRALITY_CONVENTION",
     "MAX_DRAWN_UNITS",
+    "MAX_CHART_BARS",
     "EXPORT_FORMATS",
     "GOAL_EXPORT_FORMATS",
     "EXPORT_SUFFIXES",
@@ -76,6 +77,10 @@ DATASET_NAMES = ("foon-111",)
 
 MAX_DRAWN_UNITS = 120
 """The most units one drawing holds by default."""
+
+MAX_CHART_BARS = 40
+"""The most bars one panel of a chart draws (each costs about 8 ms of text layout): of more rows it
+draws the first and the last halves, and says so; the answer itself keeps every row."""
 
 EXPORT_FORMATS = ("turtle", "ntriples", "jsonld", "foon", "json", "foon-json")
 """Formats the whole knowledge base exports to: three RDF syntaxes, FOON text, foonql's JSON, the reference tools' JSON."""

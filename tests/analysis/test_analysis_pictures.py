@@ -17,6 +17,7 @@ from foonql.analysis import (
     select_units,
     unit_graph,
 )
+from foonql.choices import MAX_CHART_BARS
 from foonql.errors import FoonValueError
 from foonql.formats import read_subgraph
 
@@ -44,6 +45,21 @@ def test_centrality_chart_has_one_panel_per_measure_coloured_by_kind(tmp_path, f
     for kind, colour in KIND_COLOURS.items():
         assert f"fill: {colour}" in text, kind
     assert plot_centrality(rows, tmp_path / "centrality.png").read_bytes().startswith(PNG)
+
+
+def test_a_chart_of_many_rows_draws_both_ends_and_says_so(tmp_path, foon111_kb):
+    rows = frequency(foon111_kb, "objects", top=None)
+    assert len(rows) > MAX_CHART_BARS
+    text = plot_frequency(rows, tmp_path / "objects.svg").read_text(encoding="utf-8")
+    assert f"({MAX_CHART_BARS} of {len(rows)} rows drawn)" in text
+    half = MAX_CHART_BARS // 2
+    assert f">{rows[0][0]}<" in text and f">{rows[-1][0]}<" in text
+    assert f">{rows[half][0]}<" not in text  # the first row left out
+
+    ranked = centrality(foon111_kb, "degree", top=300, bottom=0)
+    text = plot_centrality(ranked, tmp_path / "degree.svg").read_text(encoding="utf-8")
+    assert f"degree centrality ({MAX_CHART_BARS} of {len(ranked)} rows drawn)" in text
+    assert f">{ranked[-1].rank}. " in text and f">{ranked[half].rank}. " not in text
 
 
 def test_charts_refuse_other_formats_and_empty_rows(tmp_path):
