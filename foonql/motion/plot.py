@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from foonql.errors import MotionError
 from foonql.motion.degrees import DEGREES
 from foonql.motion.model import MotionModel
@@ -29,15 +31,20 @@ def plot_generation(model: MotionModel, trajectory: Trajectory, path: str | Path
             f"Expected a trajectory of shape {model.mean.shape} for the {model.motion_type!r} "
             f"model, got {trajectory.values.shape}."
         )
-    from matplotlib.figure import Figure  # imported when first drawn: matplotlib takes 0.4 s to import
+    from matplotlib.collections import LineCollection  # imported when first drawn: matplotlib takes 0.4 s
+    from matplotlib.figure import Figure
 
     demonstrations = model.aligned_demonstrations()
     mean = model.mean_trajectory()
     times = trajectory.times
     figure = Figure(figsize=(8, 11))
+    figure.subplots_adjust(left=0.11, right=0.97, bottom=0.05, top=0.965, hspace=0.12)  # fixed: no layout pass
     axes = figure.subplots(len(DEGREES), 1, sharex=True)
     for column, (axis, name) in enumerate(zip(axes, DEGREES)):
-        axis.plot(times, demonstrations[:, :, column].T, color="0.7", linewidth=0.6)
+        # the demonstrations as one artist, not a line each: fewer objects to draw and to collect
+        curves = demonstrations[:, :, column]
+        segments = np.stack([np.broadcast_to(times, curves.shape), curves], axis=-1)
+        axis.add_collection(LineCollection(segments, colors="0.7", linewidths=0.6))
         axis.plot(times, mean[:, column], color="black", linewidth=1.4, label="mean")
         axis.plot(times, trajectory.values[:, column], color="tab:red", linewidth=1.4,
                   label="generated")
@@ -52,7 +59,6 @@ def plot_generation(model: MotionModel, trajectory: Trajectory, path: str | Path
     axes[0].set_title(f"{model.motion_type}: {model.n_trials} aligned demonstrations, "
                       f"mean and a generated trajectory{weight}")
     axes[-1].set_xlabel("time step t")
-    figure.tight_layout()
     path = Path(path)
     figure.savefig(path, dpi=dpi)
     return path
