@@ -89,6 +89,17 @@ def test_paths_outside_the_script_folder_and_the_current_folder_need_allow_paths
     assert main(["run", "--allow-paths", str(script)]) == 0
 
 
+@pytest.mark.parametrize("statement", ['FREQUENCY OF motions PLOT "../chart.png" ;',
+                                       'GENERATE MOTION "pour" AT 1 (x = 1) PLOT "../chart.png" ;'])
+def test_a_figure_outside_the_folders_is_refused_once(tmp_path, capsys, monkeypatch, statement):
+    inside = tmp_path / "work"
+    inside.mkdir()
+    monkeypatch.chdir(inside)
+    err = _fails_in_one_line(["run", str(_script(inside, "s.fql", statement + "\n"))], capsys)
+    assert err.count("s.fql:1:1:") == 1 and err.count(statement) == 1, err  # the place and line said once
+    assert not (tmp_path / "chart.png").exists()
+
+
 def test_service_is_refused_unless_allowed(tmp_path, capsys):
     script = _script(tmp_path, "s.fql", 'SPARQL """SELECT * WHERE { SERVICE <http://127.0.0.1:9/x> '
                                         '{ ?s ?p ?o } }""" ;\n')

@@ -17,7 +17,7 @@ from foonql.analysis import check_figure_path, frequency, plot_centrality, plot_
 from foonql.choices import ANALYSIS_LEVEL as DEFAULT_LEVEL
 from foonql.choices import ANALYSIS_TOP as DEFAULT_TOP
 from foonql.choices import CENTRALITY_BOTTOM as DEFAULT_BOTTOM
-from foonql.errors import FoonqlError
+from foonql.errors import FoonValueError
 from foonql.query import ast
 from foonql.query.context import QueryContext, Runtime
 from foonql.query.render import number_text, table_lines
@@ -35,9 +35,10 @@ def figure_path(written: str | None, node: ast.Node, ctx: QueryContext) -> Path 
     """The figure file ``PLOT "file"`` names (``.png`` or ``.svg``), None when not written."""
     if written is None:
         return None
+    path = ctx.output_path(written, node)  # its errors are at the statement already
     try:
-        return check_figure_path(ctx.output_path(written, node))
-    except FoonqlError as error:
+        return check_figure_path(path)
+    except FoonValueError as error:
         raise ctx.error(str(error), node) from None
 
 
