@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from foonql.errors import FoonqlError, QuerySyntaxError
 from foonql.query import parse_query
+from foonql.query.parse import MAX_NESTING
 
 MISTAKES = {
     "missing semicolon at the end of a line": (
@@ -154,6 +155,33 @@ def test_white_space_the_grammar_does_not_skip_is_named_at_its_place(char, name)
         f"q.fql:2:11: found {name} before `WHERE`; FoonQL separates words by spaces, tabs and line breaks only",
         '  SHOW UNITS WHERE motion = "pour" ;',
         "            ^"]
+
+
+def _kitchen(depth: int) -> str:
+    return "KITCHEN k = " + "(" * depth + 'home + { "egg" (whole) }' + ")" * depth + " ;"
+
+
+def _nots(depth: int) -> str:
+    return "SHOW UNITS WHERE " + "NOT " * depth + 'motion = "pour" ;'
+
+
+def _brackets(depth: int) -> str:
+    return "SHOW UNITS WHERE " + "(" * depth + 'motion = "pour"' + ")" * depth + " ;"
+
+
+@pytest.mark.parametrize(("text", "column"), [(_brackets(46), 42), (_kitchen(54), 37), (_nots(74), 114),
+                                              (_nots(5000), 114), (_brackets(5000), 42)])
+def test_nesting_past_the_limit_is_a_syntax_error_at_the_level_too_deep(text, column):
+    """Issue 15's reproducers (46 brackets, kitchens 54 deep, 74 NOTs) were RecursionError tracebacks."""
+    with pytest.raises(QuerySyntaxError) as caught:
+        parse_query(text, "q.fql")
+    assert str(caught.value).splitlines()[0] == (
+        f"q.fql:1:{column}: nested more than {MAX_NESTING} levels deep (brackets and NOTs); split the statement")
+
+
+def test_nesting_up_to_the_limit_parses():
+    assert parse_query(_nots(MAX_NESTING)).statements and parse_query(_brackets(MAX_NESTING)).statements
+    assert parse_query(_kitchen(MAX_NESTING - 2)).statements  # and the set's braces, the state's brackets
 
 
 def test_odd_white_space_at_the_end_or_inside_a_string_is_no_confusion():
