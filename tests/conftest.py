@@ -1,7 +1,11 @@
-"""Shared fixtures: the packaged FOON-111 dataset and the embedded recipes (nothing outside the checkout)."""
+"""Shared fixtures: the packaged FOON-111 dataset, the embedded recipes (nothing outside the checkout), and
+servers that are no SPARQL endpoints."""
 
 from __future__ import annotations
 
+import http.server
+import socket
+import threading
 from pathlib import Path
 
 import pytest
@@ -26,3 +30,27 @@ def foon111_dir() -> Path:
 @pytest.fixture(scope="session")
 def recipes_dir() -> Path:
     return RECIPES
+
+
+@pytest.fixture
+def silent_server():
+    """A TCP port that accepts connections and never answers."""
+    with socket.socket() as server:
+        server.bind(("127.0.0.1", 0))
+        server.listen(8)
+        yield f"http://127.0.0.1:{server.getsockname()[1]}"
+
+
+@pytest.fixture
+def web_server(tmp_path):
+    """A plain web server (not a SPARQL endpoint), as ``python -m http.server`` is."""
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args) -> None:
+            pass
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Quiet)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+    server.server_close()

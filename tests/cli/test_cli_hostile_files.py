@@ -107,6 +107,13 @@ def test_service_is_refused_unless_allowed(tmp_path, capsys):
     assert "calls SERVICE http://127.0.0.1:9/x" in err and "--allow-service" in err
 
 
+def test_an_allowed_service_that_is_no_sparql_endpoint_fails_in_one_line(tmp_path, capsys, web_server):
+    """Issue 15, item 3: a reply that is not SPARQL gave a RuntimeError traceback."""
+    script = _script(tmp_path, "s.fql", f'SPARQL """SELECT * WHERE {{ SERVICE <{web_server}/x> {{ ?s ?p ?o }} }}""" ;\n')
+    err = _fails_in_one_line(["run", "--allow-service", str(script)], capsys)
+    assert "s.fql:1:1: SPARQL failed: " in err.splitlines()[0] and "501" in err
+
+
 def test_a_script_starting_with_a_byte_order_mark_runs(tmp_path, capsys):
     script = tmp_path / "bom.fql"
     script.write_bytes(b"\xef\xbb\xbfSTATS ;\n")
@@ -126,13 +133,14 @@ def test_a_script_that_is_not_utf8_names_the_byte_offset(tmp_path, capsys, data,
                                         ("bytes.json", b'{"units": \xff}'),
                                         ("surrogate.json", b'{"format": "foon", "units": [{"inputs": '
                                                            b'[{"label": "egg\\udfff"}]}]}')])
-def test_check_and_load_refuse_hostile_json_in_one_line(tmp_path, capsys, name, data):
+def test_check_load_and_normalize_refuse_hostile_json_in_one_line(tmp_path, capsys, name, data):
     path = tmp_path / name
     path.write_bytes(data)
     assert main(["check", str(path)]) == 1
     out = capsys.readouterr().out
     assert out.startswith(f"{name}:") and "Traceback" not in out
     _fails_in_one_line(["load", str(path), "--kb", str(tmp_path / "kb")], capsys)
+    _fails_in_one_line(["normalize", str(path), "-o", str(tmp_path / "normalized")], capsys)  # crashed on egg\udfff
 
 
 @pytest.mark.parametrize("statement", ['KITCHEN k FROM "{name}" ;', 'COSTS c FROM "{name}" ;'])

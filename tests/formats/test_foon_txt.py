@@ -201,6 +201,27 @@ def test_broken_input_raises_an_error_naming_file_line_and_column(text, message)
     assert caret.strip() and set(caret.strip()) == {"^"}
 
 
+ODD_BREAKS = ["\x0b", "\x0c", "\x1c", "\x1d", "\x1e", "\x85", "\u2028", "\u2029"]
+"""Characters Python's ``str.splitlines`` breaks lines at, which a FOON line may hold."""
+
+
+@pytest.mark.parametrize("char", ODD_BREAKS)
+@pytest.mark.parametrize("where", ["before", "on"])
+def test_an_odd_line_break_does_not_move_an_error_to_another_line(char, where):
+    """Issue 15: with a form feed, ``\\x0b`` or U+2028 in the text the quoted line and caret were another's."""
+    label = f"egg{char}s" if where == "on" else "egg"
+    text = f"O1\tegg\t1\nS1\twhole{char if where == 'before' else ''}ish\nM1\tcrack\nO1\t{label}\tyes\n"
+    column = 8 + len(label) - 3
+    with pytest.raises(FoonFormatError) as caught:
+        parse_foon(text, "t.txt", strict=True)
+    assert str(caught.value).splitlines() == [
+        f"t.txt:4:{column}: expected a motion identifier 0 or 1, found 'yes'",
+        f"  O1\t{label.replace(char, ' ')}\tyes",
+        "    \t" + " " * len(label) + "\t^^^"]
+    errors, _ = validate_foon(text, "t.txt")
+    assert [str(error).splitlines()[0] for error in errors] == [str(caught.value).splitlines()[0]]
+
+
 def test_validate_reports_every_error_resuming_at_the_next_unit():
     text = ("O1\tegg\tyes\nM1\tcrack\n//\n" + EGG.format(motion="1\tcrack\t0:01\t1:116")
             + "S1\twhole\nO1\tegg\t1\nM1\tcrack\n//\nO1\tegg\t1\nX\n//\nO1\tegg\t1\nS1\tin\t[bowl\n")

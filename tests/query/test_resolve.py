@@ -144,3 +144,12 @@ def test_hostile_phrases_are_only_words(recipes):
     with pytest.raises(UnknownObjectError) as caught:
         recipes.resolve_phrase(hostile)
     assert "DROP ALL" in str(caught.value)
+
+
+@pytest.mark.parametrize("words", [["chopped", "red", "onion", "in", "bowl"] * 320, ["a"] * 1600])
+def test_a_phrase_of_1600_words_is_answered_with_the_nearest_nodes(recipes, words):
+    """Issue 15: a 1,600-word MAKE phrase took 57 s; one longer than any node's label and states names nothing."""
+    phrase = " ".join(words)
+    with pytest.raises(UnknownObjectError) as caught:
+        recipes.resolve_phrase(phrase)
+    assert f"({len(phrase):,} characters)" in str(caught.value)

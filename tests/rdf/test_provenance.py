@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 
+from foonql.formats import check_foon
 from foonql.kb import load, stats
 from foonql.rdf import open_kb
 from foonql.rdf.exchange import export_rdf, import_rdf
@@ -70,3 +71,13 @@ def test_sources_survive_an_rdf_round_trip(tmp_path):
     assert snapshot(again) == snapshot(kb)
     load(again, [path], show_progress=False)
     assert snapshot(again) == snapshot(kb)
+
+
+def test_a_video_line_that_is_no_iri_passes_check_loads_and_is_kept(tmp_path):
+    """Issue 15: ``# Source:\thttp://[x`` passed check, then load failed the whole batch naming no file."""
+    videos = "# Source:\thttp://[x\n# Source:\thttps://video/1\n//\n"
+    path = _write(tmp_path, "odd.txt", videos + EGG.format(state="cracked"))
+    assert check_foon(path) == ([], [])
+    kb = open_kb()
+    load(kb, [path], show_progress=False)
+    assert kb.source_files() == {"odd.txt": (1, ("http://[x", "https://video/1"))}

@@ -3,11 +3,9 @@ and remote endpoints that hang, refuse, or are not SPARQL endpoints."""
 
 from __future__ import annotations
 
-import http.server
 import socket
 import subprocess
 import sys
-import threading
 import time
 
 import pytest
@@ -82,15 +80,6 @@ def test_wait_opens_the_store_once_the_other_process_is_done(tmp_path):
         holder.wait()
 
 
-@pytest.fixture
-def silent_server():
-    """A TCP port that accepts connections and never answers."""
-    with socket.socket() as server:
-        server.bind(("127.0.0.1", 0))
-        server.listen(8)
-        yield f"http://127.0.0.1:{server.getsockname()[1]}"
-
-
 def test_a_remote_endpoint_that_never_answers_times_out(silent_server):
     kb = open_kb(silent_server, timeout=0.5)
     start = time.monotonic()
@@ -106,21 +95,6 @@ def test_the_time_out_comes_from_the_environment(silent_server, monkeypatch):
     monkeypatch.setenv("FOONQL_TIMEOUT", "soon")
     with pytest.raises(StoreError, match="FOONQL_TIMEOUT='soon': expected a number of seconds"):
         open_kb(silent_server)
-
-
-@pytest.fixture
-def web_server(tmp_path):
-    """A plain web server (not a SPARQL endpoint), as ``python -m http.server`` is."""
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args) -> None:
-            pass
-
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Quiet)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield f"http://127.0.0.1:{server.server_address[1]}"
-    server.shutdown()
-    server.server_close()
 
 
 def test_a_web_server_that_is_no_sparql_endpoint_is_said_to_be_so(web_server, capsys):

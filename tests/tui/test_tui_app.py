@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
-from tests.tui.tui_support import SIZE, settle
+import subprocess
+import sys
+
+from tests.tui.tui_support import SIZE, TOAST, settle
 from textual.widgets import Input, TabbedContent
 
 from foonql.cli import build_parser, main
@@ -80,3 +83,21 @@ async def test_inputs_accept_text_before_the_knowledge_base_is_open(kb):
         app.query_one("#browse-search", Input).value = "bread"
         await settle(app, pilot)
         assert str(app.query_one("#browse-list").root.children[0].label) == "objects (6)"
+
+
+def _foonql(*argv: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "foonql", *argv], capture_output=True, text=True, timeout=300)
+
+
+async def test_an_open_app_on_a_folder_lets_other_processes_load_and_read(tmp_path, recipes_dir):
+    """Issue 15: an open TUI locked everyone out of its ``--kb`` folder for its whole run."""
+    folder = tmp_path / "kb"
+    assert main(["load", str(TOAST), "--kb", str(folder)]) == 0
+    app = FoonqlApp(str(folder), base_dir=tmp_path)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(app, pilot)
+        assert app.kb.unit_count() == 4
+        loaded = _foonql("load", str(recipes_dir / "cup_of_tea.txt"), "--kb", str(folder))
+        assert loaded.returncode == 0, loaded.stderr
+        read = _foonql("stats", "--kb", str(folder), "--format", "json")
+        assert read.returncode == 0 and '"units": ' in read.stdout, read.stderr
