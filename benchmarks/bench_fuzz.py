@@ -113,24 +113,68 @@ def fuzz(kind: str, check, inputs: int) -> dict:
 _BROKEN_UNIT = "O1\tegg\t1\nS1\twhole\nM1\tcrack\t0:01\t0:02\nO1\tegg\tyes\nS2\tcracked\n//\n"
 
 
-def check_scaling(repeat: int = 3) -> None:
-    """``check`` of 2k, 4k and 8k broken units: seconds (median of ``repeat``) and the ratio per doubling."""
+def _timed(call, repeat: int) -> tuple[float, float, float]:
+    """CPU seconds of ``call``: median, fastest and slowest of ``repeat`` runs."""
+    times = []
+    for _ in range(repeat):
+        cpu = time.process_time()
+        call()
+        times.append(time.process_time() - cpu)
+    return statistics.median(times), min(times), max(times)
+
+
+def check_scaling(repeat: int = 5) -> None:
+    """``check`` of 2k, 4k, 8k and 16k broken units: CPU seconds (median of ``repeat``) and the ratio per doubling."""
     from foonql.formats import validate_foon
 
     previous = None
-    print("check of N broken units (one error each): median of", repeat, "runs, spread, ratio to N/2")
-    for count in (2000, 4000, 8000):
+    print(f"check of N broken units (one error each): CPU s, median of {repeat} runs (spread), ratio to N/2")
+    for count in (2000, 4000, 8000, 16000):
         text = _BROKEN_UNIT * count
-        times = []
-        for _ in range(repeat):
-            start = time.perf_counter()
-            errors, _ = validate_foon(text, "broken.txt")
-            times.append(time.perf_counter() - start)
+        errors, _ = validate_foon(text, "broken.txt")
         assert len(errors) == count
-        median = statistics.median(times)
+        median, fastest, slowest = _timed(lambda: validate_foon(text, "broken.txt"), repeat)
         ratio = "" if previous is None else f"  x{median / previous:.2f}"
-        print(f"  {count:>5} units: {median:.3f} s (spread {min(times):.3f}-{max(times):.3f}){ratio}")
+        print(f"  {count:>5} units: {median:.3f} s ({fastest:.3f}-{slowest:.3f}){ratio}")
         previous = median
+
+
+REPRODUCERS = {
+    "LIKE, 12 %": 'SHOW UNITS WHERE state LIKE "%%%%%%%%%%%%z" ;',
+    "LIKE, 14 %": 'SHOW UNITS WHERE state LIKE "%%%%%%%%%%%%%%z" ;',
+    "MAKE, 1,600-word phrase": "MAKE \"" + " ".join(["chopped", "red", "onion", "in", "bowl"] * 320)
+                               + "\" GIVEN kitchen ;",
+    "MAKE, 1,600 one-letter words": "MAKE \"" + "a " * 1599 + "a\" GIVEN kitchen ;",
+}
+"""Issue 15's reproducers (11 s, 84 s, 57 s before), each timed against a baseline of its kind."""
+BASELINES = {"LIKE": 'SHOW UNITS WHERE state LIKE "%cut%" ;', "MAKE": 'MAKE "purple onion" GIVEN kitchen ;'}
+
+
+def reproducers(repeat: int = 7) -> None:
+    """The LIKE and MAKE-phrase reproducers on the embedded recipes: CPU ms and the ratio to a plain
+    statement of the same kind, run interleaved with it (medians of ``repeat``, spread)."""
+    from foonql.errors import FoonqlError
+
+    session = foonql.Session(allow_paths=False)
+
+    def run(text: str) -> None:
+        try:
+            session.run(text, "reproducer.fql")
+        except FoonqlError:  # a goal that is not found is an answer too
+            pass
+
+    for text in (*BASELINES.values(), *REPRODUCERS.values()):
+        run(text)  # warm: the store, the vocabulary
+    print(f"issue 15 reproducers on the embedded recipes: CPU ms, median of {repeat} (spread), "
+          "ratio to a plain statement of the same kind")
+    for name, text in REPRODUCERS.items():
+        baseline = BASELINES[name.split(",")[0]]
+        pairs = [(_timed(lambda: run(baseline), 1)[0], _timed(lambda: run(text), 1)[0]) for _ in range(repeat)]
+        base = statistics.median(b for b, _ in pairs)
+        times = [t for _, t in pairs]
+        ratios = sorted(t / b for b, t in pairs)
+        print(f"  {name:<30} {statistics.median(times) * 1e3:8.2f} ms ({min(times) * 1e3:.2f}-{max(times) * 1e3:.2f})"
+              f"  baseline {base * 1e3:.2f} ms: x{statistics.median(ratios):.2f} ({ratios[0]:.2f}-{ratios[-1]:.2f})")
 
 
 def replay(path: Path) -> None:
@@ -166,13 +210,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--inputs", type=int, default=10_000, help="inputs per reader (default 10,000)")
     parser.add_argument("--readers", nargs="*", default=None, help="some of the readers only")
-    parser.add_argument("--check-scaling", action="store_true", help="only the check-scaling figures")
+    parser.add_argument("--check-scaling", action="store_true",
+                        help="only the check-scaling figures and the LIKE and MAKE-phrase reproducers")
     parser.add_argument("--replay", type=Path, default=None, help="replay the FoonQL inputs a --slow-out file kept")
     parser.add_argument("--slow-out", type=Path, default=None,
                         help="write the inputs over 2 s (CPU or wall) to this JSON file, by reader")
     args = parser.parse_args()
     if args.check_scaling:
         check_scaling()
+        reproducers()
         return
     if args.replay:
         replay(args.replay.resolve())
@@ -211,6 +257,7 @@ def main() -> None:
     print("accepted/refused count outcomes (a FOON file gives two: check and load); times are per input: "
           "median to max in CPU seconds of this process, then inputs over 2 s and the max in wall-clock seconds")
     check_scaling()
+    reproducers()
 
 
 if __name__ == "__main__":
