@@ -155,9 +155,9 @@ def test_bad_json_kitchen_file(workspace, tmp_path):
 def test_missing_files(workspace):
     """Compiling opens no file: a missing one is found when the statement runs."""
     assert error_of(workspace, 'LOAD "a.txt", "nowhere.txt" ;', ExecuteError).startswith(
-        "q.fql:1:1: no such file or folder: a.txt")
+        "q.fql:1:1: no such file or folder: `a.txt`")
     assert error_of(workspace, 'KITCHEN k FROM "nowhere.txt" ;', ExecuteError).startswith(
-        "q.fql:1:1: no such file or folder: nowhere.txt")
+        "q.fql:1:1: no such file or folder: `nowhere.txt`")
 
 
 def test_paths_start_from_the_base_folder(workspace, tmp_path):
@@ -311,7 +311,7 @@ def test_cost_table_errors_quote_the_line(workspace):
 
 
 @pytest.mark.parametrize(("content", "message"), [
-    (None, "no such file or folder: c.json"),
+    (None, "no such file or folder: `c.json`"),
     ('{"pour": ', "cannot read the cost file: c.json:1:10: invalid JSON: Expecting value"),
     ('[["pour", 2]]', "cannot read the cost file: c.json:1:1: a cost file holds a JSON object of motion type -> cost"),
     ('{"pour": "2"}', 'c.json: the cost of `pour` must be a number >= 0, got "2"'),

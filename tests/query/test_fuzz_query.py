@@ -24,9 +24,10 @@ def session(tmp_path_factory):
 BIG = "9" * 5000
 FOUND = [f"SHOW UNITS LIMIT {BIG} ;", f'GENERATE MOTION "slice" AT {BIG} (z = 0.25) ;',
          f'GENERATE MOTION "slice" AT 1 (z = {BIG}.5) ;', "SHOW UNITS\x0bWHERE motion = \"pour\" ;",
-         'LOAD "a\\ud800" ;']
+         'LOAD "a\\ud800" ;', 'COSTS c FROM "data/costs.' + "a " * 1500 + '" ;']
 """Inputs bench_fuzz.py found (a whole number of 5,000 digits crashed int(); a real one overflowed; a path
-with an escape of half a surrogate pair crashed the file system's encoding), kept here."""
+with an escape of half a surrogate pair crashed the file system's encoding; a missing file's path of 3,000
+characters with spaces was quoted in full), kept here."""
 
 
 @FUZZ
@@ -44,5 +45,6 @@ def test_fuzzed_scripts_parse_or_fail_at_their_place(text):
 @example(FOUND[0]).via("bench_fuzz")
 @example(FOUND[1]).via("bench_fuzz")
 @example(FOUND[4]).via("bench_fuzz")
+@example(FOUND[5]).via("bench_fuzz")
 def test_fuzzed_scripts_run_or_fail_at_their_place(session, text):
     fuzzing.foonql_run(text, session)

@@ -79,5 +79,5 @@ def test_execute_opens_the_files_compile_named(tmp_path):
     result = execute(op, runtime, text)
     assert [str(node) for node in result.nodes] == ["knife (clean)"]
     (tmp_path / "pantry.txt").unlink()
-    with pytest.raises(ExecuteError, match="no such file or folder: pantry.txt"):
+    with pytest.raises(ExecuteError, match="no such file or folder: `pantry.txt`"):
         execute(op, runtime, text)

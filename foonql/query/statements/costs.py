@@ -137,7 +137,7 @@ def costs_to_run(costs: CostTable | CostFileTable, runtime: Runtime) -> CostTabl
         return costs
     node = costs.node
     if not costs.path.exists():
-        raise ExecuteError(f"no such file or folder: {node.path}", node.span)
+        raise ExecuteError(f"no such file or folder: `{node.path}`", node.span)
     runtime.read_from(costs.path)
     try:
         table = read_cost_table(costs.path)

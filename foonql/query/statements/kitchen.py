@@ -155,7 +155,7 @@ def compile_read_kitchen(node: ast.ReadKitchen, ctx: QueryContext) -> ReadKitche
 def _read(op: ReadKitchenOp, runtime: Runtime) -> Kitchen:
     written = op.statement.path
     if not op.path.exists():
-        raise ExecuteError(f"no such file or folder: {written}", op.statement.span)
+        raise ExecuteError(f"no such file or folder: `{written}`", op.statement.span)
     runtime.read_from(op.path)
     try:
         patterns = read_kitchen(op.path)

@@ -76,7 +76,7 @@ def compile_load(node: ast.Load, ctx: QueryContext) -> LoadOp:
 def run_load(op: LoadOp, runtime: Runtime) -> LoadResult:
     for written, path in zip(op.statement.paths, op.paths):
         if not path.exists():
-            raise ExecuteError(f"no such file or folder: {written}", op.statement.span)
+            raise ExecuteError(f"no such file or folder: `{written}`", op.statement.span)
     paths = op.paths or tuple(knowledge.dataset_dir(name) for name in op.datasets)
     runtime.read_from(*op.paths)
     before = runtime.kb.unit_count()
