@@ -67,13 +67,14 @@ def fuzz(kind: str, check, inputs: int) -> dict:
     """Run ``check`` on ``inputs`` fuzzed inputs of ``kind``; count outcomes, crashes, CPU and wall times.
 
     ``slow`` holds the inputs over :data:`BOUND` seconds of CPU or of wall
-    clock, with both times.
+    clock, with both times; ``slowest`` the input of the most CPU time.
     """
     times: list[float] = []
     walls: list[float] = []
     counts = {"accepted": 0, "refused": 0}
     crashes: list[str] = []
     slow: list[dict] = []
+    slowest: dict = {"cpu": -1.0}
     collecting = [0.0, 0.0]  # seconds the collector took during the current input, and when it started
 
     def collector(phase: str, _info: dict) -> None:
@@ -99,24 +100,29 @@ def fuzz(kind: str, check, inputs: int) -> dict:
                 counts[status] += 1
         times.append(time.process_time() - cpu)
         walls.append(time.perf_counter() - start)
+        entry = {"cpu": round(times[-1], 3), "wall": round(walls[-1], 3), "gc": round(collecting[0], 3), "text": text}
         if times[-1] > BOUND or walls[-1] > BOUND:
-            slow.append({"cpu": round(times[-1], 3), "wall": round(walls[-1], 3), "gc": round(collecting[0], 3),
-                         "text": text})
+            slow.append(entry)
+        if entry["cpu"] > slowest["cpu"]:
+            slowest.update(entry)
 
     try:
         one()
     finally:
         gc.callbacks.remove(collector)
-    return {"inputs": len(times), **counts, "crashes": crashes, "times": times, "walls": walls, "slow": slow}
+    return {"inputs": len(times), **counts, "crashes": crashes, "times": times, "walls": walls, "slow": slow,
+            "slowest": slowest}
 
 
 _BROKEN_UNIT = "O1\tegg\t1\nS1\twhole\nM1\tcrack\t0:01\t0:02\nO1\tegg\tyes\nS2\tcracked\n//\n"
 
 
 def _timed(call, repeat: int) -> tuple[float, float, float]:
-    """CPU seconds of ``call``: median, fastest and slowest of ``repeat`` runs."""
+    """CPU seconds of ``call``: median, fastest and slowest of ``repeat`` runs, each from a collected heap
+    (the collections a run's own objects cause count; the garbage of the run before does not)."""
     times = []
     for _ in range(repeat):
+        gc.collect()
         cpu = time.process_time()
         call()
         times.append(time.process_time() - cpu)
@@ -124,19 +130,30 @@ def _timed(call, repeat: int) -> tuple[float, float, float]:
 
 
 def check_scaling(repeat: int = 5) -> None:
-    """``check`` of 2k, 4k, 8k and 16k broken units: CPU seconds (median of ``repeat``) and the ratio per doubling."""
+    """``check`` of 2k, 4k, 8k and 16k broken units: CPU seconds (median of ``repeat``, spread) and the ratio
+    per doubling, with the garbage collector and without it (its full collections scan the growing list of
+    errors, so they add a step wherever the heap crosses their threshold; check's own work is the second)."""
     from foonql.formats import validate_foon
 
-    previous = None
-    print(f"check of N broken units (one error each): CPU s, median of {repeat} runs (spread), ratio to N/2")
+    previous: list[float] = []
+    print(f"check of N broken units (one error each): CPU s, median of {repeat} runs (spread), ratio to N/2; "
+          "with the collector, then without")
     for count in (2000, 4000, 8000, 16000):
         text = _BROKEN_UNIT * count
         errors, _ = validate_foon(text, "broken.txt")
         assert len(errors) == count
-        median, fastest, slowest = _timed(lambda: validate_foon(text, "broken.txt"), repeat)
-        ratio = "" if previous is None else f"  x{median / previous:.2f}"
-        print(f"  {count:>5} units: {median:.3f} s ({fastest:.3f}-{slowest:.3f}){ratio}")
-        previous = median
+        figures = [_timed(lambda: validate_foon(text, "broken.txt"), repeat)]
+        gc.disable()
+        try:
+            figures.append(_timed(lambda: validate_foon(text, "broken.txt"), repeat))
+        finally:
+            gc.enable()
+        cells = []
+        for index, (median, fastest, slowest) in enumerate(figures):
+            ratio = f" x{median / previous[index]:.2f}" if previous else ""
+            cells.append(f"{median:.3f} s ({fastest:.3f}-{slowest:.3f}){ratio}")
+        print(f"  {count:>5} units: " + ";  ".join(cells))
+        previous = [median for median, _, _ in figures]
 
 
 REPRODUCERS = {
@@ -225,6 +242,7 @@ def main() -> None:
         return
     slow_out = args.slow_out.resolve() if args.slow_out else None
     kept: dict[str, list[dict]] = {}
+    started_in = Path.cwd()
     with tempfile.TemporaryDirectory(prefix="foonql-fuzz-") as scratch:
         folder = Path(scratch)
         os.chdir(folder)  # the session's paths stay in the scratch folder
@@ -247,11 +265,15 @@ def main() -> None:
                   f"{max(result['walls']) * 1e3:>9.0f}{total:>9.0f}", flush=True)
             for crash in dict.fromkeys(result["crashes"]):
                 print(f"  crash: {crash}", flush=True)
+            slowest = result["slowest"]
+            print(f"  slowest: {slowest['cpu']:.2f} s CPU ({slowest['gc']:.2f} s of it collecting garbage): "
+                  f"{slowest['text'][:100]!r}", flush=True)
             for entry in sorted(result["slow"], key=lambda entry: -entry["cpu"])[:10]:
                 print(f"  slow: {entry['cpu']:.2f} s CPU ({entry['gc']:.2f} s of it collecting garbage), "
                       f"{entry['wall']:.2f} s wall: {entry['text'][:100]!r}",
                       flush=True)
             kept[name] = result["slow"]
+        os.chdir(started_in)
     if slow_out:
         slow_out.write_text(json.dumps(kept, indent=1), encoding="utf-8")
     print("accepted/refused count outcomes (a FOON file gives two: check and load); times are per input: "
