@@ -12,7 +12,9 @@ the machine's load). The figure to reach is 0 crashes and 0 inputs over 2 s of
 CPU; inputs over 2 s either way are printed, and kept with ``--slow-out``. The
 time Python's garbage collector spent during an input is kept with it (a
 collection of the run's whole heap is not the input's work), and numpy's BLAS
-runs one thread, so that threads waiting for work add no CPU time.
+runs one thread, so that threads waiting for work add no CPU time. The inputs
+are made by runs of 1,000 (:data:`BATCH`), so that hypothesis's record of the
+inputs it made does not grow the heap every collection scans.
 
     .venv/bin/python benchmarks/bench_fuzz.py                 # 10,000 per reader
     .venv/bin/python benchmarks/bench_fuzz.py --inputs 500 --readers foonql-parse
@@ -43,6 +45,9 @@ from tests import fuzzing  # noqa: E402
 
 BOUND = 2.0
 """Seconds an input may take."""
+BATCH = 1000
+"""Inputs per hypothesis run: a run keeps a record of every input it made (about 55 objects each), which
+every full collection of the garbage collector scans; 10,000 in one run made those collections take 1.4 s."""
 
 
 def _readers(folder: Path) -> dict[str, tuple[str, object]]:
@@ -85,9 +90,6 @@ def fuzz(kind: str, check, inputs: int) -> dict:
 
     gc.callbacks.append(collector)
 
-    @settings(max_examples=inputs, deadline=None, database=None, phases=[Phase.generate],
-              suppress_health_check=list(HealthCheck))
-    @given(fuzzing.edited(kind))
     def one(text):
         collecting[0] = 0.0
         start, cpu = time.perf_counter(), time.process_time()
@@ -107,7 +109,9 @@ def fuzz(kind: str, check, inputs: int) -> dict:
             slowest.update(entry)
 
     try:
-        one()
+        for first in range(0, inputs, BATCH):
+            settings(max_examples=min(BATCH, inputs - first), deadline=None, database=None, phases=[Phase.generate],
+                     suppress_health_check=list(HealthCheck))(given(fuzzing.edited(kind))(one))()
     finally:
         gc.callbacks.remove(collector)
     return {"inputs": len(times), **counts, "crashes": crashes, "times": times, "walls": walls, "slow": slow,
