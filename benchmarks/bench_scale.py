@@ -8,7 +8,7 @@
    - the first open of the store after the load vs the open of the same store
      compacted again (``optimize()``);
    - ``stats`` and ``validate`` on the disk store vs the load into it;
-   - reading the network back (one pass over the triples) vs the six SELECTs.
+   - reading the network back (one pass over the triples) vs the seven SELECTs.
 
    Printed as median ratio with the lowest and highest round.
 
@@ -58,7 +58,7 @@ from foonql.rdf.validate import validate_kb  # noqa: E402
 
 __all__ = ["main"]
 
-_READS = ("units", "occurrences", "nodes", "states", "ingredients", "sources")
+_READS = ("units", "occurrences", "nodes", "states", "ingredients", "sources", "labels")
 
 
 def _seconds(function) -> float:
@@ -83,6 +83,7 @@ def _round(scratch: Path, triples: bytes, number: int) -> dict[str, float]:
     with open_kb(folder, create=False) as kb:
         kb.unit_count()
         times["first open"] = time.perf_counter() - start
+    with open_kb(folder, create=False, shared=False) as kb:  # compacting needs the writable store
         kb.store.optimize()
     start = time.perf_counter()
     with open_kb(folder, create=False) as kb:
@@ -94,7 +95,7 @@ def _round(scratch: Path, triples: bytes, number: int) -> dict[str, float]:
         times["validate disk"] = _seconds(lambda: validate_kb(kb))
     memory.changed()
     times["read back"] = _seconds(memory.network)
-    times["six SELECTs"] = _seconds(lambda: network_from_rows(**{
+    times["seven SELECTs"] = _seconds(lambda: network_from_rows(**{
         name: memory.named_select(f"read_{name}") for name in _READS}))
     return times
 
@@ -107,7 +108,7 @@ _FIGURES = (
     ("first open after the load / compacted open", lambda t: t["first open"] / t["compacted open"]),
     ("stats on the disk store / the load into it", lambda t: t["stats disk"] / t["load disk"]),
     ("validate on the disk store / the load into it", lambda t: t["validate disk"] / t["load disk"]),
-    ("network read back in one pass / six SELECTs", lambda t: t["read back"] / t["six SELECTs"]),
+    ("network read back in one pass / seven SELECTs", lambda t: t["read back"] / t["seven SELECTs"]),
 )
 
 
@@ -132,11 +133,17 @@ _LIMIT_GB = 3.5
 """A child process whose resident memory passes this is stopped, and its row says so."""
 
 
-def _watched(argv: list[str], limit_gb: float = _LIMIT_GB) -> tuple[float, float, str | None]:
+_LIMIT_SECONDS = 900
+"""A child step (but the load) still running after this is stopped too."""
+
+
+def _watched(argv: list[str], limit_gb: float = _LIMIT_GB,
+             limit_seconds: float = _LIMIT_SECONDS) -> tuple[float, float, str | None]:
     """Run ``argv`` as a child: (wall seconds, its peak RSS in GB, its last stdout line or None when stopped).
 
-    The child's resident memory is read every 0.2 s; past ``limit_gb`` it is
-    killed (the machine is shared: no run may take more than it says).
+    The child's resident memory is read every 0.2 s; past ``limit_gb``, or
+    after ``limit_seconds``, it is killed (the machine is shared: no run may
+    take more than it says).
     """
     start = time.perf_counter()
     child = subprocess.Popen(argv, stdout=subprocess.PIPE, text=True)
@@ -150,7 +157,7 @@ def _watched(argv: list[str], limit_gb: float = _LIMIT_GB) -> tuple[float, float
                            if line.startswith("VmRSS:"))
             except (OSError, StopIteration):
                 return
-            if rss > limit_gb * 2 ** 20:
+            if rss > limit_gb * 2 ** 20 or time.perf_counter() - start > limit_seconds:
                 over.set()
                 child.kill()
                 return
@@ -201,20 +208,23 @@ retriever.derivations, retriever.reachability, retriever.needed
 figures["prepare"] = time.perf_counter() - start
 with open(sys.argv[2], "rb") as file:
     goals = pickle.load(file)
-walls, unreachable = [], 0
+walls, cpus, unreachable = [], [], 0
 budget = time.perf_counter() + float(sys.argv[4])
 for goal in goals:
     if time.perf_counter() > budget:
         break
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     try:
         retriever.retrieve(goal, "optimal")
     except NoTaskTreeError:
         unreachable += 1
     walls.append((time.perf_counter() - start) * 1000)
+    cpus.append((time.process_time() - cpu) * 1000)
 walls.sort()
-figures.update(p50=walls[len(walls) // 2], p99=walls[min(len(walls) - 1, int(0.99 * len(walls)))],
-               max=walls[-1], goals=len(walls), unreachable=unreachable)
+cpus.sort()
+at = lambda values, q: values[min(len(values) - 1, int(q * len(values)))]
+figures.update(p50=at(walls, 0.5), p99=at(walls, 0.99), max=walls[-1], cpu50=at(cpus, 0.5), cpu99=at(cpus, 0.99),
+               goals=len(walls), unreachable=unreachable)
 print(json.dumps(figures))
 """
 
@@ -228,7 +238,7 @@ start = time.perf_counter(); centrality(kb, "degree", int(sys.argv[2])); print(t
 
 
 def _or_stopped(line: str | None, figure) -> str:
-    return f"stopped over {_LIMIT_GB} GB" if line is None else figure(line)
+    return f"stopped (over {_LIMIT_GB} GB or {_LIMIT_SECONDS} s)" if line is None else figure(line)
 
 
 _FILE_UNITS = 1000
@@ -262,7 +272,7 @@ def bench_units(units: int, seed: int, load_only: bool = False) -> None:
         folder = scratch / "kb"
         cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
         load_wall, load_rss, _ = _watched([sys.executable, "-m", "foonql", "load", str(source), "--kb", str(folder)],
-                                          limit_gb=8)
+                                          limit_gb=8, limit_seconds=4 * 3600)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         load_cpu = after.ru_utime + after.ru_stime - cpu.ru_utime - cpu.ru_stime
         size = sum(path.stat().st_size for path in folder.rglob("*") if path.is_file()) / 2 ** 20
@@ -279,11 +289,12 @@ def bench_units(units: int, seed: int, load_only: bool = False) -> None:
         for label, name in (("index build", "build"), ("index reopened", "reopen")):
             wall, rss, line = _watched(_python(_MAKE, str(folder), str(goal_file), name, str(_MAKE_BUDGET)))
             if line is None:
-                print(f"  MAKE ({label}): stopped over {_LIMIT_GB} GB", flush=True)
+                print(f"  MAKE ({label}): {_or_stopped(None, str)} after {wall:.0f} s", flush=True)
                 continue
             f = json.loads(line)
             print(f"  MAKE: {label} {f[name]:.2f} s, retriever prepared {f['prepare']:.1f} s; optimal p50"
-                  f" {f['p50']:.2f} ms p99 {f['p99']:.1f} ms max {f['max']:.0f} ms over {f['goals']} goals"
+                  f" {f['p50']:.2f} ms p99 {f['p99']:.1f} ms max {f['max']:.0f} ms wall, p50 {f['cpu50']:.2f} ms"
+                  f" p99 {f['cpu99']:.1f} ms CPU, over {f['goals']} goals"
                   f" ({f['unreachable']} unreachable); peak RSS {rss:.2f} GB", flush=True)
         for level in (1, 3):
             wall, rss, line = _watched(_python(_CENTRALITY, str(folder), str(level)))

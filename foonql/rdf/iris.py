@@ -26,6 +26,8 @@ __all__ = [
     "node_iri",
     "unit_iri",
     "label_of_type_iri",
+    "reading_key",
+    "reading_iri",
 ]
 
 _BASE = str(FOONID)
@@ -62,13 +64,23 @@ def source_iri(name: str, digest: str | None = None) -> URIRef:
     return URIRef(f"{_BASE}source/{_digest(name + chr(0) + digest)}")
 
 
+def reading_key(source: str) -> str:
+    """The part of a source's IRI that names a unit's reading in that source (``unit/<hash>/motion/<key>``)."""
+    return source.rsplit("/", 1)[1]
+
+
+def reading_iri(unit: str, source: str) -> str:
+    """The IRI of unit ``unit`` as read in source ``source``: its motion node there."""
+    return f"{unit}/motion/{reading_key(source)}"
+
+
 def label_of_type_iri(iri: str) -> str:
     """The label encoded in an object, state or motion type IRI."""
     return unquote(iri.rsplit("/", 1)[1])
 
 
-@lru_cache(maxsize=1 << 18)  # bounded: a long-running process (the TUI, a fuzz run) sees any number of nodes
-def _node_hash(key: tuple) -> str:
+@lru_cache(maxsize=1 << 17)  # bounded: a load's chunk meets its nodes again and again, but a million units'
+def _node_hash(key: tuple) -> str:  # nodes, or a long-running process (the TUI, a fuzz run), would stay in memory
     label, states = key
     canonical = [
         label,

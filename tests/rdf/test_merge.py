@@ -119,3 +119,16 @@ def test_a_load_in_small_chunks_gives_the_triples_of_one_chunk(foon111_kb, foon1
     report = load(kb, [foon111_dir], show_progress=False)
     assert (report.units_added, report.units_known, report.nodes_added) == (2212, 0, 3877)
     assert snapshot(kb) == snapshot(foon111_kb)
+
+
+def test_a_unit_twice_in_a_file_is_read_at_its_first_place_and_places_have_no_gap():
+    def unit(label: str) -> FunctionalUnit:
+        return FunctionalUnit((ObjectRef(ObjectNode(label, (State("whole"),)), True),), MotionNode("cut"),
+                              (ObjectRef(ObjectNode(label, (State("sliced"),))),), frozenset({"twice.txt"}))
+
+    a, b, c = unit("apple"), unit("pear"), unit("plum")
+    kb = open_kb()
+    merge_subgraphs(kb, [Subgraph("twice.txt", (a, b, a, c))])
+    places = sorted(row[0] for row in kb.select("SELECT ?place WHERE { ?motion foon:sequence ?place }"))
+    assert places == [0, 1, 2]  # so an export listing the file's readings gives each its place again
+    assert [reading.input_nodes[0].label for reading in kb.readings()] == ["apple", "pear", "plum"]
