@@ -1,7 +1,7 @@
 """Model <-> RDF: the triples of units, nodes and sources, and the network back from rows.
 
 Writing produces SPARQL statements (one ``s p o ; p o .`` string each) whose
-literals are escaped by rdflib, ready for one ``INSERT DATA`` that declares
+literals are escaped (quotes, backslashes, line breaks), ready for one ``INSERT DATA`` that declares
 :data:`BASE` (instance IRIs are written relative to it) and the ``foon:``,
 ``prov:``, ``rdf:`` and ``rdfs:`` prefixes; reading rebuilds
 :class:`~foonql.model.FoonNetwork` from the rows of the queries in
@@ -16,8 +16,6 @@ from collections.abc import Iterable, Iterator, Mapping
 from functools import lru_cache
 
 import pyoxigraph
-from rdflib import Literal
-from rdflib.namespace import RDFS
 
 from foonql.model import DerivedUnit, FoonNetwork, FunctionalUnit, MotionNode, ObjectNode, ObjectRef, State
 from foonql.rdf.iris import (
@@ -66,7 +64,9 @@ def _is_iri(video: str) -> bool:
     return True
 
 
-_SHORT = ((str(FOON._NS), "foon:"), (str(PROV), "prov:"), (str(RDFS), "rdfs:"))
+_RDFS = "http://www.w3.org/2000/01/rdf-schema#"
+_DOUBLE = "<http://www.w3.org/2001/XMLSchema#double>"
+_SHORT = ((FOON._NS, "foon:"), (PROV._NS, "prov:"), (_RDFS, "rdfs:"))
 
 
 @lru_cache(maxsize=4096)  # bounded: the IRIs outside foonql's base include every video a file names
@@ -84,9 +84,18 @@ def _i(iri: str) -> str:
     return _vocabulary(iri)
 
 
+_ESCAPES = str.maketrans({"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r"})
+
+
 @lru_cache(maxsize=65536)
 def _lit(value: str) -> str:
-    return Literal(value).n3()
+    """A string as a SPARQL literal: its quotes, backslashes and line breaks escaped, so no text ends it."""
+    return f'"{value.translate(_ESCAPES)}"'
+
+
+def _double(value: float) -> str:
+    """A number as an ``xsd:double`` literal (its shortest decimal form, as rdflib writes it)."""
+    return f'"{float(value)!r}"^^{_DOUBLE}'
 
 
 def type_lines(kind: str, label: str, label_id: int | None) -> list[str]:
@@ -183,7 +192,7 @@ def reading_lines(unit: FunctionalUnit, iri: str, source_iri: str, sequence: int
     if motion.composite:
         parts.append("foon:composite true")
     if motion.success_rate is not None:
-        parts.append(f"foon:successRate {Literal(float(motion.success_rate)).n3()}")
+        parts.append(f"foon:successRate {_double(motion.success_rate)}")
     lines = [f"{unit_ref} foon:motion {motion_ref} .", " ; ".join(parts) + " ."]
     lines += _occurrence_lines(unit_ref, "in", unit.inputs, source, key)
     lines += _occurrence_lines(unit_ref, "out", unit.outputs, source, key)
@@ -199,13 +208,13 @@ def derived_unit_lines(derived: DerivedUnit, iri: str, original_iri: str, activi
             f"prov:wasGeneratedBy {_i(activity)} ; foon:substitution {node} .",
             f"{node} a foon:Substitution ; foon:original {_i(object_type_iri(substitution.original))} ; "
             f"foon:substitute {_i(object_type_iri(substitution.substitute))} ; "
-            f"foon:similarity {Literal(float(substitution.score)).n3()} ; "
+            f"foon:similarity {_double(substitution.score)} ; "
             f"foon:similarityMeasure {_lit(substitution.measure)} ."]
 
 
 def expansion_lines(iri: str, measure: str, threshold: float) -> list[str]:
     """The statement of one expansion activity: its similarity measure and threshold."""
-    return [f"{_i(iri)} a foon:Expansion ; foon:threshold {Literal(float(threshold)).n3()} ; "
+    return [f"{_i(iri)} a foon:Expansion ; foon:threshold {_double(threshold)} ; "
             f"foon:similarityMeasure {_lit(measure)} ."]
 
 
@@ -343,7 +352,7 @@ def _units_from_rows(rows, occurrences, nodes, states, ingredients, labels, sour
 
 
 _RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
-_LABEL = str(RDFS.label)
+_LABEL = _RDFS + "label"
 _MANY = {str(FOON[name]) for name in ("hasInput", "hasOutput", "state", "ingredient", "position", "motion", "labelId")} | {
     str(PROV.wasDerivedFrom), _RDF_TYPE}
 

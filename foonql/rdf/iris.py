@@ -12,8 +12,6 @@ import json
 from functools import lru_cache
 from urllib.parse import quote, unquote
 
-from rdflib import URIRef
-
 from foonql.model import FunctionalUnit, ObjectNode
 from foonql.rdf.namespace import FOONID
 
@@ -38,18 +36,18 @@ def _digest(canonical: str) -> str:
 
 
 @lru_cache(maxsize=65536)
-def object_type_iri(label: str) -> URIRef:
-    return URIRef(f"{_BASE}object/{quote(label, safe='')}")
+def object_type_iri(label: str) -> str:
+    return f"{_BASE}object/{quote(label, safe='')}"
 
 
 @lru_cache(maxsize=65536)
-def state_type_iri(label: str) -> URIRef:
-    return URIRef(f"{_BASE}state/{quote(label, safe='')}")
+def state_type_iri(label: str) -> str:
+    return f"{_BASE}state/{quote(label, safe='')}"
 
 
 @lru_cache(maxsize=65536)
-def motion_type_iri(label: str) -> URIRef:
-    return URIRef(f"{_BASE}motion/{quote(label, safe='')}")
+def motion_type_iri(label: str) -> str:
+    return f"{_BASE}motion/{quote(label, safe='')}"
 
 
 def content_digest(data: bytes) -> str:
@@ -57,11 +55,11 @@ def content_digest(data: bytes) -> str:
     return hashlib.blake2b(data, digest_size=10).hexdigest()
 
 
-def source_iri(name: str, digest: str | None = None) -> URIRef:
+def source_iri(name: str, digest: str | None = None) -> str:
     """A source's IRI: from its relative path and content hash, or (without a hash) from its name alone."""
     if digest is None:
-        return URIRef(f"{_BASE}source/{quote(name, safe='')}")
-    return URIRef(f"{_BASE}source/{_digest(name + chr(0) + digest)}")
+        return f"{_BASE}source/{quote(name, safe='')}"
+    return f"{_BASE}source/{_digest(name + chr(0) + digest)}"
 
 
 def reading_key(source: str) -> str:
@@ -94,8 +92,8 @@ def node_hash(node: ObjectNode) -> str:
     return _node_hash(node.key(3))
 
 
-def node_iri(node: ObjectNode) -> URIRef:
-    return URIRef(f"{_BASE}node/{node_hash(node)}")
+def node_iri(node: ObjectNode) -> str:
+    return f"{_BASE}node/{node_hash(node)}"
 
 
 def unit_hash(unit: FunctionalUnit) -> str:
@@ -108,5 +106,5 @@ def unit_hash(unit: FunctionalUnit) -> str:
     return _digest(json.dumps(canonical, ensure_ascii=False, separators=(",", ":")))
 
 
-def unit_iri(unit: FunctionalUnit) -> URIRef:
-    return URIRef(f"{_BASE}unit/{unit_hash(unit)}")
+def unit_iri(unit: FunctionalUnit) -> str:
+    return f"{_BASE}unit/{unit_hash(unit)}"

@@ -1,76 +1,96 @@
-"""The FOON vocabulary as an rdflib namespace, and the namespace of foonql's instances.
+"""The FOON vocabulary and the namespace of foonql's instances, as IRI strings.
 
 The terms mirror ``ontology/foon.ttl``; a test checks that the two agree.
+``FOON.FunctionalUnit`` is the IRI as a ``str`` (wrap it in ``rdflib.URIRef``
+for an rdflib graph): opening a store and querying it import no rdflib.
 """
 
 from __future__ import annotations
 
-from rdflib import Namespace, URIRef
-from rdflib.namespace import DefinedNamespace
-
 __all__ = ["FOON", "FOONID", "PROV", "PREFIXES"]
 
 
-class FOON(DefinedNamespace):
+class _Vocabulary(type):
+    """A class whose annotated names are terms: ``Class.name`` and ``Class["name"]`` give ``_NS + name``."""
+
+    def __getattr__(cls, name: str) -> str:
+        if name in cls.__dict__.get("__annotations__", {}):
+            return cls._NS + name
+        raise AttributeError(f"{cls.__name__} has no term {name!r}")
+
+    def __getitem__(cls, name: str) -> str:
+        return getattr(cls, name)
+
+
+class FOON(metaclass=_Vocabulary):
     """Terms of the FOON ontology (``https://w3id.org/foonql/ontology#``)."""
 
-    _NS = Namespace("https://w3id.org/foonql/ontology#")
+    _NS = "https://w3id.org/foonql/ontology#"
 
-    FunctionalUnit: URIRef
-    ObjectNode: URIRef
-    MotionNode: URIRef
-    ObjectOccurrence: URIRef
-    ObjectType: URIRef
-    State: URIRef
-    StateType: URIRef
-    MotionType: URIRef
-    Source: URIRef
-    DerivedUnit: URIRef
-    Substitution: URIRef
-    Expansion: URIRef
+    FunctionalUnit: str
+    ObjectNode: str
+    MotionNode: str
+    ObjectOccurrence: str
+    ObjectType: str
+    State: str
+    StateType: str
+    MotionType: str
+    Source: str
+    DerivedUnit: str
+    Substitution: str
+    Expansion: str
 
-    motion: URIRef
-    hasInput: URIRef
-    hasOutput: URIRef
-    object: URIRef
-    input: URIRef
-    output: URIRef
-    motionIdentifier: URIRef
-    goal: URIRef
-    goalField: URIRef
-    objectType: URIRef
-    state: URIRef
-    stateType: URIRef
-    position: URIRef
-    sequence: URIRef
-    ingredient: URIRef
-    relatedObject: URIRef
-    labelId: URIRef
-    motionType: URIRef
-    startTime: URIRef
-    endTime: URIRef
-    intervals: URIRef
-    composite: URIRef
-    executor: URIRef
-    successRate: URIRef
-    contentHash: URIRef
-    unitsRead: URIRef
-    substitution: URIRef
-    original: URIRef
-    substitute: URIRef
-    similarity: URIRef
-    similarityMeasure: URIRef
-    threshold: URIRef
+    motion: str
+    hasInput: str
+    hasOutput: str
+    object: str
+    input: str
+    output: str
+    motionIdentifier: str
+    goal: str
+    goalField: str
+    objectType: str
+    state: str
+    stateType: str
+    position: str
+    sequence: str
+    ingredient: str
+    relatedObject: str
+    labelId: str
+    motionType: str
+    startTime: str
+    endTime: str
+    intervals: str
+    composite: str
+    executor: str
+    successRate: str
+    contentHash: str
+    unitsRead: str
+    substitution: str
+    original: str
+    substitute: str
+    similarity: str
+    similarityMeasure: str
+    threshold: str
 
 
-FOONID = Namespace("https://w3id.org/foonql/id/")
-PROV = Namespace("http://www.w3.org/ns/prov#")
+FOONID = "https://w3id.org/foonql/id/"
+"""The namespace of foonql's instances (nodes, units, sources, types)."""
+
+
+class PROV(metaclass=_Vocabulary):
+    """The PROV-O terms foonql writes."""
+
+    _NS = "http://www.w3.org/ns/prov#"
+
+    wasDerivedFrom: str
+
 
 PREFIXES = {
-    "foon": URIRef(str(FOON._NS)),
-    "fid": URIRef(str(FOONID)),
-    "prov": URIRef(str(PROV)),
-    "rdf": URIRef("http://www.w3.org/1999/02/22-rdf-syntax-ns#"),
-    "rdfs": URIRef("http://www.w3.org/2000/01/rdf-schema#"),
-    "xsd": URIRef("http://www.w3.org/2001/XMLSchema#"),
+    "foon": FOON._NS,
+    "fid": FOONID,
+    "prov": PROV._NS,
+    "rdf": "http://www.w3.org/1999/02/22-rdf-syntax-ns#",
+    "rdfs": "http://www.w3.org/2000/01/rdf-schema#",
+    "xsd": "http://www.w3.org/2001/XMLSchema#",
 }

@@ -26,7 +26,7 @@ import pyoxigraph
 
 from foonql.errors import StoreError
 
-__all__ = ["DEFAULT_TIMEOUT", "TIMEOUT_ENV", "SparqlEndpoint", "SPARQL_JSON", "N_TRIPLES"]
+__all__ = ["DEFAULT_TIMEOUT", "TIMEOUT_ENV", "timeout_from_environment", "SparqlEndpoint", "SPARQL_JSON", "N_TRIPLES"]
 
 DEFAULT_TIMEOUT = 30.0
 """Seconds to wait for an endpoint to connect, and then for each read of its answer."""
@@ -39,7 +39,8 @@ N_TRIPLES = "application/n-triples"
 _RETRY_PAUSES = (0.2, 1.0)
 
 
-def _timeout_from_environment() -> float:
+def timeout_from_environment() -> float:
+    """Seconds to wait for a server: ``$FOONQL_TIMEOUT``, else :data:`DEFAULT_TIMEOUT`."""
     text = os.environ.get(TIMEOUT_ENV)
     if text is None:
         return DEFAULT_TIMEOUT
@@ -75,7 +76,7 @@ class SparqlEndpoint:
         one = self.base.rsplit("/", 1)[-1] == "sparql"
         self.urls = {"query": self.base if one else f"{self.base}/query",
                      "update": self.base if one else f"{self.base}/update"}
-        self.timeout = _timeout_from_environment() if timeout is None else timeout
+        self.timeout = timeout_from_environment() if timeout is None else timeout
 
     def query(self, sparql: str, accept: str = f"{SPARQL_JSON}, {N_TRIPLES};q=0.9") -> tuple[str, bytes]:
         """POST a query; return the answer's media type and body."""

@@ -28,17 +28,18 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import pyoxigraph as ox
-import rdflib
-from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
-from rdflib.query import Result
 
 from foonql.errors import StoreError
 from foonql.model import FoonNetwork, FunctionalUnit
 from foonql.rdf import index_file, rollback
+from foonql.rdf.answers import SparqlAnswer, answer_from_endpoint, answer_from_oxigraph, json_value, plain_value
 from foonql.rdf.namespace import FOONID, PREFIXES
 from foonql.rdf.remote import N_TRIPLES, SPARQL_JSON, SparqlEndpoint
 
 if TYPE_CHECKING:
+    import rdflib
+    from rdflib.query import Result
+
     from foonql.rdf import network_index
 
 __all__ = ["KnowledgeBase", "REMOTE_BATCH", "VALUES_BATCH", "open_kb", "load_query"]
@@ -50,26 +51,6 @@ _QUERIES = Path(str(files(__package__) / "queries"))
 def load_query(name: str) -> str:
     """The text of ``queries/<name>.rq``."""
     return (_QUERIES / f"{name}.rq").read_text(encoding="utf-8")
-
-
-_XSD = "http://www.w3.org/2001/XMLSchema#"
-_NUMBERS = {f"{_XSD}integer": int, f"{_XSD}double": float, f"{_XSD}decimal": float, f"{_XSD}float": float}
-
-
-def _typed(value: str, datatype: str | None) -> str | int | float | bool:
-    """A term's lexical ``value`` as a plain Python value: numbers and booleans by ``datatype``, else text."""
-    if datatype in _NUMBERS:
-        return _NUMBERS[datatype](value)
-    if datatype == f"{_XSD}boolean":
-        return value in ("true", "1")
-    return value
-
-
-def _plain(term: ox.NamedNode | ox.BlankNode | ox.Literal | None) -> str | int | float | bool | None:
-    """An Oxigraph term as a plain Python value."""
-    if term is None:
-        return None
-    return _typed(term.value, term.datatype.value if isinstance(term, ox.Literal) else None)
 
 
 VALUES_BATCH = 500
@@ -111,26 +92,22 @@ class _TextStream(io.RawIOBase):
         return count
 
 
-def _bind(sparql: str, bindings: Mapping[str, rdflib.term.Node] | None) -> str:
+def _bind(sparql: str, bindings: Mapping[str, object] | None) -> str:
     """``sparql`` with a trailing VALUES clause binding each variable to its term.
 
-    The terms are written by rdflib (``Node.n3()``), which escapes every
-    literal, so a user's label can never end the literal and become SPARQL.
+    The terms are pyoxigraph's (or rdflib's), written in their N-Triples form
+    (``str(term)``, rdflib's ``Node.n3()``), which escapes every literal, so a
+    user's label can never end the literal and become SPARQL.
     """
     if not bindings:
         return sparql
     names = " ".join(f"?{name}" for name in bindings)
-    terms = " ".join(term.n3() for term in bindings.values())
+    terms = " ".join(term.n3() if hasattr(term, "n3") else str(term) for term in bindings.values())
     return f"{sparql}\nVALUES ({names}) {{ ({terms}) }}"
 
 
 def _prefix_block() -> str:
     return "".join(f"PREFIX {prefix}: <{iri}>\n" for prefix, iri in PREFIXES.items())
-
-
-def _json_value(term: dict | None) -> str | int | float | bool | None:
-    """A term of SPARQL JSON results as a plain Python value, as :func:`_plain` gives it."""
-    return None if term is None else _typed(term["value"], term.get("datatype"))
 
 
 class KnowledgeBase:
@@ -170,8 +147,9 @@ class KnowledgeBase:
 
     # ------------------------------------------------------------ SPARQL
 
-    def query(self, sparql: str, bindings: Mapping[str, rdflib.term.Node] | None = None) -> Result:
-        """Run a SPARQL query (an rdflib result); user values go in ``bindings``, never into the text."""
+    def query(self, sparql: str, bindings: Mapping[str, object] | None = None) -> Result:
+        """Run a SPARQL query (an rdflib result: imports rdflib); user values go in ``bindings``, never into
+        the text. :meth:`answer` and :meth:`select` give plain values without rdflib."""
         if self.kind == "remote":
             return self._remote_query(_bind(_prefix_block() + sparql, bindings))
         try:
@@ -180,6 +158,9 @@ class KnowledgeBase:
             raise StoreError(f"query failed on {self.location}: {error}") from error
 
     def _remote_query(self, text: str) -> Result:
+        import rdflib
+        from rdflib.query import Result
+
         media, body = self.endpoint.query(text)
         try:
             if media == SPARQL_JSON:
@@ -193,7 +174,17 @@ class KnowledgeBase:
         raise StoreError(f"{self.location} is not a SPARQL endpoint: it answered a query with "
                          f"{media or 'no media type'}")
 
-    def select(self, sparql: str, bindings: Mapping[str, rdflib.term.Node] | None = None) -> list[tuple]:
+    def answer(self, sparql: str) -> SparqlAnswer:
+        """A query's answer as plain values (:mod:`foonql.rdf.answers`): a SELECT's rows, an ASK's boolean or
+        a CONSTRUCT's triples; run in Oxigraph, or by the endpoint, with no rdflib."""
+        if self.kind == "remote":
+            return answer_from_endpoint(*self.endpoint.query(_prefix_block() + sparql), self.location)
+        try:
+            return answer_from_oxigraph(self.store.query(sparql, prefixes=PREFIXES))
+        except (SyntaxError, ValueError, OSError, RuntimeError) as error:  # RuntimeError: a SERVICE's reply
+            raise StoreError(f"query failed on {self.location}: {error}") from error
+
+    def select(self, sparql: str, bindings: Mapping[str, object] | None = None) -> list[tuple]:
         """Run a SELECT and return its rows as tuples of plain Python values.
 
         IRIs and strings come back as ``str``, typed literals as ``int``,
@@ -203,16 +194,16 @@ class KnowledgeBase:
         if self.kind == "remote":
             results = self.endpoint.select(_bind(_prefix_block() + sparql, bindings))
             names = results.get("head", {}).get("vars", [])
-            return [tuple(_json_value(row.get(name)) for name in names)
+            return [tuple(json_value(row.get(name)) for name in names)
                     for row in results.get("results", {}).get("bindings", [])]
         prefixes = {prefix: str(iri) for prefix, iri in PREFIXES.items()}
         try:
             solutions = self.store.query(_bind(sparql, bindings), prefixes=prefixes)
-            return [tuple(_plain(term) for term in solution) for solution in solutions]
+            return [tuple(plain_value(term) for term in solution) for solution in solutions]
         except (SyntaxError, ValueError, OSError) as error:
             raise StoreError(f"query failed on {self.location}: {error}") from error
 
-    def named_select(self, name: str, bindings: Mapping[str, rdflib.term.Node] | None = None) -> list[tuple]:
+    def named_select(self, name: str, bindings: Mapping[str, object] | None = None) -> list[tuple]:
         """Run the SELECT ``queries/<name>.rq``; rows of plain values."""
         return self.select(load_query(name), bindings)
 
@@ -424,7 +415,7 @@ class KnowledgeBase:
         prefix, _, name = predicate.partition(":")
         iri = f"{PREFIXES[prefix]}{name}"
         if self.kind == "remote":
-            rows = self.select("SELECT ?s ?o WHERE { ?s ?p ?o }", {"p": rdflib.URIRef(iri)})
+            rows = self.select("SELECT ?s ?o WHERE { ?s ?p ?o }", {"p": ox.NamedNode(iri)})
             return ((subject, str(value)) for subject, value in rows)
         pattern = ox.NamedNode(iri)
         return ((quad.subject.value, quad.object.value)
@@ -466,6 +457,9 @@ class KnowledgeBase:
 
     def rdf_graph(self) -> rdflib.Graph:
         """Every triple as an rdflib graph (for RDF formats): a view of the store, or a remote one's copy."""
+        import rdflib  # 0.1 s to import: only for the RDF formats and rdflib views
+        from rdflib.graph import DATASET_DEFAULT_GRAPH_ID
+
         if self.kind != "remote":
             if self._view is None:
                 from oxrdflib import OxigraphStore  # imports rdflib's SPARQL machinery: only when asked

@@ -7,6 +7,8 @@ import importlib
 import subprocess
 import sys
 
+import pytest
+
 from foonql.cli import COMMAND_HOMES, COMMAND_MODULES, build_parser
 
 
@@ -43,12 +45,16 @@ def test_help_of_the_program_and_of_every_command_imports_nothing_heavy():
     assert done.stdout.splitlines()[-1] == "HEAVY []"
 
 
-def test_a_script_without_analysis_or_motions_imports_no_numerics(tmp_path):
-    """Statement runners import their layers when they run: ``foonql run`` of ``STATS ; SHOW UNITS`` loads
-    no numpy, scipy, networkx or matplotlib (benchmarks/bench_startup.py measures the start-up)."""
+@pytest.mark.parametrize("command", [["run", "{script}"], ["stats"]])
+def test_store_commands_import_no_numerics_and_no_rdflib(tmp_path, command):
+    """Statement runners import their layers when they run, and queries run in Oxigraph: ``foonql run`` of
+    ``STATS ; SHOW UNITS`` and ``foonql stats`` load no numpy, scipy, networkx, matplotlib or rdflib
+    (benchmarks/bench_startup.py measures the start-up)."""
     script = tmp_path / "one.fql"
     script.write_text('STATS ;\nSHOW UNITS WHERE motion = "pour" LIMIT 1 ;\n', encoding="utf-8")
-    code = ("import sys\nfrom foonql.cli import main\nassert main(['run', sys.argv[1]]) == 0\n"
+    argv = [part.format(script=script) for part in command]
+    code = ("import sys\nfrom foonql.cli import main\nassert main(sys.argv[1:]) == 0\n"
             f"print('HEAVY', sorted(m for m in {HEAVY!r} if m in sys.modules))")
-    done = subprocess.run([sys.executable, "-c", code, str(script)], capture_output=True, text=True, check=True)
-    assert done.stdout.splitlines()[-1] == "HEAVY ['pyoxigraph', 'pyparsing', 'rdflib']"
+    done = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True, check=True)
+    heavy = ["pyoxigraph", "pyparsing"] if command[0] == "run" else ["pyoxigraph"]
+    assert done.stdout.splitlines()[-1] == f"HEAVY {heavy}"

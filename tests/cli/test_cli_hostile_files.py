@@ -114,6 +114,14 @@ def test_an_allowed_service_that_is_no_sparql_endpoint_fails_in_one_line(tmp_pat
     assert "s.fql:1:1: SPARQL failed: " in err.splitlines()[0] and "501" in err
 
 
+def test_an_allowed_service_that_never_answers_times_out(tmp_path, capsys, silent_server, monkeypatch):
+    """Oxigraph's SERVICE calls have no time-out of their own: the statement waited forever."""
+    monkeypatch.setenv("FOONQL_TIMEOUT", "0.5")
+    script = _script(tmp_path, "s.fql", f'SPARQL """SELECT * WHERE {{ SERVICE <{silent_server}/x> {{ ?s ?p ?o }} }}""" ;\n')
+    err = _fails_in_one_line(["run", "--allow-service", str(script)], capsys)
+    assert f"SPARQL failed: SERVICE {silent_server}/x did not answer within 0.5 s (set FOONQL_TIMEOUT" in err
+
+
 def test_a_script_starting_with_a_byte_order_mark_runs(tmp_path, capsys):
     script = tmp_path / "bom.fql"
     script.write_bytes(b"\xef\xbb\xbfSTATS ;\n")

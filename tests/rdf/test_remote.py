@@ -95,3 +95,13 @@ def test_a_remote_knowledge_base_exports_and_validates(endpoint, recipes_dir, tm
     export(kb, "ntriples", tmp_path / "kb.nt")
     assert len((tmp_path / "kb.nt").read_text(encoding="utf-8").splitlines()) == kb.triple_count()
     assert [result for result in validate_kb(kb) if result.severity == "Violation"] == []
+
+
+def test_remote_answers_equal_the_local_ones(endpoint, recipes_dir):
+    from tests.rdf.test_store import answers_of
+
+    kb, local = open_kb(endpoint), open_kb()
+    kb.clear()
+    for store in (kb, local):
+        load(store, [recipes_dir], show_progress=False)
+    assert answers_of(kb) == answers_of(local)

@@ -37,6 +37,37 @@ def test_bindings_are_terms(foon111_kb):
                              {"label": Literal('bowl" } UNION { ?type ?p ?o')}) == []
 
 
+def test_bindings_may_be_oxigraph_terms(foon111_kb):
+    import pyoxigraph as ox
+
+    assert foon111_kb.select("SELECT ?type WHERE { ?type rdfs:label ?label }", {"label": ox.Literal("bowl")}) == [
+        ("https://w3id.org/foonql/id/object/bowl",)]
+    assert foon111_kb.select("SELECT ?type WHERE { ?type rdfs:label ?label }",
+                             {"label": ox.Literal('bowl" } UNION { ?type ?p ?o')}) == []
+
+
+ASKED = ("SELECT ?n (COUNT(?u) AS ?units) WHERE { ?u a foon:FunctionalUnit ; foon:motion/foon:motionType ?t . "
+         "?t rdfs:label ?n } GROUP BY ?n ORDER BY DESC(?units) ?n LIMIT 3")
+
+
+def answers_of(kb) -> list:
+    """The answers of a SELECT, an ASK and a CONSTRUCT, as plain values."""
+    construct = kb.answer("CONSTRUCT { ?t a foon:MotionType } WHERE { ?t a foon:MotionType }")
+    return [kb.answer(ASKED), kb.answer("ASK { ?u a foon:FunctionalUnit }").boolean, construct.columns,
+            sorted(construct.rows)]
+
+
+def test_answers_are_plain_values_from_oxigraph_as_rdflib_gave_them(foon111_kb):
+    select, asked, columns, triples = answers_of(foon111_kb)
+    assert select.kind == "SELECT" and select.columns == ("n", "units")
+    through_rdflib = foon111_kb.query(ASKED)
+    assert list(select.rows) == [(str(name), int(units)) for name, units in through_rdflib]
+    assert asked is True and columns == ("subject", "predicate", "object")
+    assert len(triples) == foon111_kb.select("SELECT (COUNT(?t) AS ?n) WHERE { ?t a foon:MotionType }")[0][0]
+    with pytest.raises(StoreError, match="query failed"):
+        foon111_kb.answer("SELECT WHERE {")
+
+
 def test_a_bad_query_is_a_store_error(foon111_kb):
     with pytest.raises(StoreError, match="query failed"):
         foon111_kb.select("SELECT WHERE {")
@@ -54,8 +85,8 @@ def test_stats_of_foon111(foon111_kb):
 
 def test_the_namespace_and_the_ontology_agree():
     ontology = rdflib.Graph().parse(data_path("ontology", "foon.ttl"))
-    defined = {str(s) for s in ontology.subjects() if str(s).startswith(str(FOON._NS))}
-    assert defined == {str(FOON._NS[name]) for name in FOON.__annotations__}
+    defined = {str(s) for s in ontology.subjects() if str(s).startswith(FOON._NS)}
+    assert defined == {FOON._NS + name for name in FOON.__annotations__}
     for term in defined:
         assert (rdflib.URIRef(term), rdflib.RDFS.comment, None) in ontology
 

@@ -1,9 +1,17 @@
 """``SPARQL \"\"\"...\"\"\" ;``: a query passed through to the store; an update only in a writable session,
-``SERVICE`` only in a session that allows it."""
+``SERVICE`` only in a session that allows it, and then within the remote time-out.
+
+The query runs in Oxigraph (or the remote endpoint) and its answer comes as
+plain values (:meth:`~foonql.rdf.store.KnowledgeBase.answer`); rdflib's parser
+only tells a query from an update and finds its ``SERVICE`` calls.
+"""
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
+
+from foonql.errors import StoreError
 
 from foonql.query import ast
 from foonql.query.context import QueryContext, Runtime
@@ -23,6 +31,7 @@ class SparqlOp(Operation):
     kind = "sparql"
     query: str = ""
     update: bool = False
+    services: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,32 +81,51 @@ def compile_sparql(node: ast.Sparql, ctx: QueryContext) -> SparqlOp:
     if update and not ctx.writable:
         raise ctx.error("this SPARQL text is an update, and the session is read-only "
                         "(open it writable: `foonql run --writable`)", node)
-    return SparqlOp(node, node.query, update)
+    return SparqlOp(node, node.query, update, tuple(services))
 
 
-def _plain(term: object) -> object:
-    """An rdflib term as a JSON value: numbers and booleans as such, everything else as text."""
-    if term is None:
-        return None
-    value = term.toPython() if hasattr(term, "toPython") else term
-    return value if isinstance(value, (bool, int, float)) else str(term)
+def _answered(call, services: tuple[str, ...]):
+    """``call()``; with ``SERVICE`` calls, given up after the remote time-out, which the store's own calls
+    lack (a server that accepts and never answers held the statement forever). An abandoned call ends
+    with the process."""
+    if not services:
+        return call()
+    from foonql.rdf.remote import TIMEOUT_ENV, timeout_from_environment
+
+    seconds = timeout_from_environment()
+    outcome: list = []
+
+    def run() -> None:
+        try:
+            outcome.append((True, call()))
+        except BaseException as error:  # handed to the caller's thread without this thread's frames, which
+            cause: BaseException | None = error  # hold Oxigraph's answer, which may only be dropped here
+            while cause is not None:
+                cause.__traceback__ = None
+                cause = cause.__cause__ or cause.__context__
+            outcome.append((False, error))
+
+    worker = threading.Thread(target=run, name="foonql-sparql-service", daemon=True)
+    worker.start()
+    worker.join(seconds)
+    if not outcome:
+        raise StoreError(f"SERVICE {' or '.join(services)} did not answer within {seconds:g} s "
+                         f"(set {TIMEOUT_ENV} to wait longer)")
+    done, value = outcome[0]
+    if not done:
+        raise value
+    return value
 
 
 def run_sparql(op: SparqlOp, runtime: Runtime) -> SparqlResult:
     kb = runtime.kb
     if op.update:
-        kb.update(op.query)
+        _answered(lambda: kb.update(op.query), op.services)
         return SparqlResult(op.statement, update=True)
-    answer = kb.query(op.query)
-    if answer.type == "ASK":
-        return SparqlResult(op.statement, boolean=bool(answer.askAnswer))
-    if answer.type == "SELECT":
-        columns = tuple(str(name) for name in answer.vars)
-        rows = tuple(tuple(_plain(term) for term in row) for row in answer)
-    else:
-        columns = ("subject", "predicate", "object")
-        rows = tuple(tuple(_plain(term) for term in triple) for triple in answer)
-    return SparqlResult(op.statement, columns, rows)
+    answer = _answered(lambda: kb.answer(op.query), op.services)
+    if answer.kind == "ASK":
+        return SparqlResult(op.statement, boolean=answer.boolean)
+    return SparqlResult(op.statement, answer.columns, answer.rows)
 
 
 SPARQL = StatementKind((ast.Sparql,), SparqlOp, compile_sparql, run_sparql, SparqlResult)
