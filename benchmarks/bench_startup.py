@@ -47,10 +47,10 @@ def _seconds(command: list[str]) -> float:
     return _run(command)[0]
 
 
-def _run(command: list[str]) -> tuple[float, float]:
+def _run(command: list[str], cwd: str | None = None) -> tuple[float, float]:
     """Wall-clock and CPU seconds (user + system) of ``command`` as a whole process."""
     start = time.perf_counter()
-    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=cwd)
     _, _, usage = os.wait4(child.pid, 0)
     child.returncode = 0  # reaped by wait4
     return time.perf_counter() - start, usage.ru_utime + usage.ru_stime
@@ -80,9 +80,9 @@ def bench_help(repeat: int) -> None:
               f"{'' if ratio <= 3 else '  (over the 3x target)'}")
 
 
-def _import_costs(command: list[str]) -> tuple[float, list[tuple[str, float]]]:
+def _import_costs(command: list[str], cwd: str) -> tuple[float, list[tuple[str, float]]]:
     """The total import time of ``command`` and its heaviest top-level packages (seconds)."""
-    done = subprocess.run([sys.executable, "-X", "importtime", *command], capture_output=True, text=True)
+    done = subprocess.run([sys.executable, "-X", "importtime", *command], capture_output=True, text=True, cwd=cwd)
     packages: dict[str, float] = defaultdict(float)
     total = 0.0
     for match in re.finditer(r"import time:\s+\d+ \|\s+(\d+) \| (\s*)(\S+)", done.stderr):
@@ -110,12 +110,12 @@ def bench_commands(repeat: int) -> None:
                 wall, cpu = _run(baseline_command)
                 baseline.append(wall)
                 baseline_cpus.append(cpu)
-                wall, cpu = _run([*module, *arguments])
+                wall, cpu = _run([*module, *arguments], cwd=folder)  # not the checkout: -m would import it
                 times.append(wall)
                 cpus.append(cpu)
             ratio = statistics.median(times) / statistics.median(baseline)
             cpu_ratio = statistics.median(cpus) / statistics.median(baseline_cpus)
-            total, heaviest = _import_costs(["-m", "foonql", *arguments])
+            total, heaviest = _import_costs(["-m", "foonql", *arguments], folder)
             parts = ", ".join(f"{package} {seconds * 1000:.0f} ms" for package, seconds in heaviest)
             print(f"  {name:30} wall {_spread(times)}  {ratio:4.1f}x the baseline "
                   f"({statistics.median(baseline) * 1000:.0f} ms)\n  {'':30} CPU  {_spread(cpus)}  {cpu_ratio:4.1f}x "
