@@ -85,9 +85,10 @@ def compile_sparql(node: ast.Sparql, ctx: QueryContext) -> SparqlOp:
 
 
 def _answered(call, services: tuple[str, ...]):
-    """``call()``; with ``SERVICE`` calls, given up after the remote time-out, which the store's own calls
-    lack (a server that accepts and never answers held the statement forever). An abandoned call ends
-    with the process."""
+    """``call()``; with ``SERVICE`` calls, given up after the remote time-out (for the whole statement),
+    which the store's own calls lack (a server that accepts and never answers held the statement
+    forever). An abandoned call ends with the process; an abandoned update that the server answers
+    later, while the process lives on (the TUI), still applies."""
     if not services:
         return call()
     from foonql.rdf.remote import TIMEOUT_ENV, timeout_from_environment
