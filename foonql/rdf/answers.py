@@ -1,8 +1,8 @@
 """SPARQL answers as plain Python values, from Oxigraph's terms or an endpoint's reply, without rdflib.
 
 IRIs and strings come back as ``str``, typed literals as ``int``, ``float`` or
-``bool``, unbound variables as None. Importing rdflib (0.1 s, and its SPARQL
-machinery through oxrdflib another 0.2 s) is left to the RDF formats and to
+``bool``, unbound variables as None. Importing rdflib (0.09 s of CPU, and its SPARQL
+machinery through oxrdflib another 0.09 s) is left to the RDF formats and to
 :meth:`~foonql.rdf.store.KnowledgeBase.rdf_graph`.
 """
 
