@@ -4,7 +4,10 @@ Inverse kinematics is pybullet's null-space solver with the arm's joint limits
 (read from the URDF) passed as lower and upper limits and ranges, and the
 current posture as the rest pose, so that consecutive targets give continuous
 joint paths; a solution that misses is refined kinematically (joints set,
-solved again, put back) before it is commanded. Joints are driven by position control. A grasp is a fixed
+solved again, put back) before it is commanded. Planning a grasp's key poses
+(:meth:`PandaArm.reach`) takes each after the grasp from the previous solution
+by our own damped-least-squares steps with pybullet's Jacobian, pybullet's
+solver only where those do not meet it. Joints are driven by position control. A grasp is a fixed
 constraint between the hand's grasp frame and the object, made where the
 object is when the hand closes; collisions between the arm and the held
 object are switched off while it is held and until the hand is clear of it.
@@ -13,15 +16,17 @@ object are switched off while it is held and until the hand is clear of it.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
 import pybullet as pb
 import pybullet_data
 
 from foonql.errors import SimulationError
 
-__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "REACH_TOLERANCE"]
+__all__ = ["PandaArm", "Pose", "HOME_POSTURE", "HAND_DOWN", "HAND_LINKS", "REACH_TOLERANCE", "DLS_STEPS", "DLS_DAMPING",
+           "DLS_ROTATION_WEIGHT", "DLS_ROTATION_TOLERANCE"]
 
 HOME_POSTURE = (0.0, -0.5, 0.0, -2.2, 0.0, 1.7, 0.785)
 REACH_TOLERANCE = 0.03
@@ -29,8 +34,21 @@ REACH_TOLERANCE = 0.03
 _ARM = tuple(range(7))
 _FINGERS = (9, 10)
 _GRASP_LINK = 11
+HAND_LINKS = (6, 7, 8, 9, 10)
+"""The links of the wrist, hand and fingers: the ones that come near what the arm works on."""
 _ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 _FINGER_OPEN = 0.04
+_FINGER_STATE = (_FINGER_OPEN, _FINGER_OPEN)
+_ZEROS = [0.0] * 9
+DLS_DAMPING = 0.02
+"""The damping (lambda) of the damped-least-squares step."""
+DLS_ROTATION_WEIGHT = 0.3
+"""Metres per radian: how much a rotation error counts against a position error in the step."""
+DLS_ROTATION_TOLERANCE = 0.01
+"""Radians by which an orientation reached by damped least squares may miss its target."""
+_DAMPING = DLS_DAMPING ** 2 * np.eye(6)
+DLS_STEPS = 5
+"""Damped-least-squares steps :meth:`PandaArm.reach` takes towards a key pose before it falls back to pybullet's solver."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,6 +91,8 @@ class PandaArm:
         self.lower = [low for low, _ in limits]
         self.upper = [high for _, high in limits]
         self.ranges = [high - low for low, high in limits]
+        self._lower, self._upper = np.array(self.lower[:7]), np.array(self.upper[:7])
+
         self.links = tuple(range(-1, pb.getNumJoints(self.body, physicsClientId=client)))
         self._constraint: int | None = None
         self.held: int | None = None
@@ -120,6 +140,39 @@ class PandaArm:
         self._restore(saved)
         return angles
 
+    def _dls(self, target: Pose, start: Sequence[float], steps: int, tolerance: float) -> tuple[list[float], bool]:
+        """Up to ``steps`` damped-least-squares steps from ``start`` towards ``target``; the angles, and whether they meet it.
+
+        Each step is ``dq = J^T (J J^T + lambda^2 I)^-1 e`` (:data:`DLS_DAMPING`;
+        J the grasp frame's Jacobian from pybullet, e its position error and
+        :data:`DLS_ROTATION_WEIGHT` times its rotation error), clipped to the
+        joint limits. The target is met within ``tolerance`` metres and
+        :data:`DLS_ROTATION_TOLERANCE` rad. The joints are left at the last
+        angles tried (the caller puts them back).
+        """
+        angles = np.array(start, dtype=float)
+        goal, (gx, gy, gz, gw) = np.array(target.position), target.orientation
+        for step in range(steps + 1):
+            self._set_joints(angles)
+            state = pb.getLinkState(self.body, _GRASP_LINK, computeForwardKinematics=True, physicsClientId=self.client)
+            x, y, z, w = state[5]
+            # the rotation from the hand's orientation to the target's: q_goal * conj(q_hand), as a rotation vector
+            rw = gw * w + gx * x + gy * y + gz * z
+            rotation = np.array((-gw * x + gx * w - gy * z + gz * y, -gw * y + gy * w - gz * x + gx * z,
+                                 -gw * z + gz * w - gx * y + gy * x)) * (2.0 if rw >= 0.0 else -2.0)
+            offset = goal - state[4]
+            if offset @ offset <= tolerance * tolerance and rotation @ rotation <= DLS_ROTATION_TOLERANCE ** 2:
+                return angles.tolist(), True
+            if step == steps:
+                break
+            linear, angular = pb.calculateJacobian(self.body, _GRASP_LINK, (0.0, 0.0, 0.0), [*angles, *_FINGER_STATE],
+                                                   _ZEROS, _ZEROS, physicsClientId=self.client)
+            jacobian = np.vstack((np.asarray(linear)[:, :7], DLS_ROTATION_WEIGHT * np.asarray(angular)[:, :7]))
+            error = np.concatenate((offset, DLS_ROTATION_WEIGHT * rotation))
+            change = jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + _DAMPING, error)
+            angles = np.clip(angles + change, self._lower, self._upper)
+        return angles.tolist(), False
+
     def solve_from_home(self, target: Pose, refinements: int = 6) -> tuple[list[float], float]:
         """Joint angles for ``target`` solved from the home posture, and by how much they miss it (m).
 
@@ -137,18 +190,28 @@ class PandaArm:
         self._restore(saved)
         return angles, miss
 
-    def reach(self, targets: Sequence[Pose], refinements: int = 3) -> tuple[float, int]:
+    def reach(self, targets: Sequence[Pose], refinements: int = 3,
+              probe: Callable[[int], None] | None = None) -> tuple[float, int]:
         """How well the arm reaches ``targets`` in turn, from the home posture: the worst miss (m) and where.
 
         The first two targets (a grasp's approach and the grasp) are solved
         as :meth:`solve_from_home` does, each next one warm-started from the previous solution (as the arm would
-        move through them) and refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
-        disturbed. Returns the largest distance between a target and the
-        grasp frame at its solution, and the index of that target.
+        move through them): damped-least-squares steps (:meth:`_dls`), and
+        where those do not meet it pybullet's solver, refined up to ``refinements`` times; the joints are put back as they were, so the physics is not
+        disturbed. ``probe(index)`` is called with the joints at each
+        target's solution (to check what the arm would touch there). Returns
+        the largest distance between a target and the grasp frame at its
+        solution, and the index of that target.
         """
         saved = pb.getJointStates(self.body, _ARM, physicsClientId=self.client)
         angles, worst, where = list(HOME_POSTURE), 0.0, 0
         for index, target in enumerate(targets):
+            if index > 1:  # near the previous one: damped least squares first
+                angles, met = self._dls(target, angles, DLS_STEPS, 0.003)
+                if met:
+                    if probe is not None:
+                        probe(index)
+                    continue
             for _ in range(refinements if index > 1 else 6):  # the approach and the grasp: as solve_from_home
                 angles = self._ik(target, angles if index else HOME_POSTURE, 20 if index > 1 else 50)
                 self._set_joints(angles)
@@ -157,6 +220,8 @@ class PandaArm:
                     break
             if miss > worst:
                 worst, where = miss, index
+            if probe is not None:
+                probe(index)
         self._restore(saved)
         return worst, where
 
