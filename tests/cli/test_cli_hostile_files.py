@@ -89,11 +89,37 @@ def test_paths_outside_the_script_folder_and_the_current_folder_need_allow_paths
     assert main(["run", "--allow-paths", str(script)]) == 0
 
 
+@pytest.mark.parametrize("statement", ['FREQUENCY OF motions PLOT "../chart.png" ;',
+                                       'GENERATE MOTION "pour" AT 1 (x = 1) PLOT "../chart.png" ;'])
+def test_a_figure_outside_the_folders_is_refused_once(tmp_path, capsys, monkeypatch, statement):
+    inside = tmp_path / "work"
+    inside.mkdir()
+    monkeypatch.chdir(inside)
+    err = _fails_in_one_line(["run", str(_script(inside, "s.fql", statement + "\n"))], capsys)
+    assert err.count("s.fql:1:1:") == 1 and err.count(statement) == 1, err  # the place and line said once
+    assert not (tmp_path / "chart.png").exists()
+
+
 def test_service_is_refused_unless_allowed(tmp_path, capsys):
     script = _script(tmp_path, "s.fql", 'SPARQL """SELECT * WHERE { SERVICE <http://127.0.0.1:9/x> '
                                         '{ ?s ?p ?o } }""" ;\n')
     err = _fails_in_one_line(["run", str(script)], capsys)
     assert "calls SERVICE http://127.0.0.1:9/x" in err and "--allow-service" in err
+
+
+def test_an_allowed_service_that_is_no_sparql_endpoint_fails_in_one_line(tmp_path, capsys, web_server):
+    """Issue 15, item 3: a reply that is not SPARQL gave a RuntimeError traceback."""
+    script = _script(tmp_path, "s.fql", f'SPARQL """SELECT * WHERE {{ SERVICE <{web_server}/x> {{ ?s ?p ?o }} }}""" ;\n')
+    err = _fails_in_one_line(["run", "--allow-service", str(script)], capsys)
+    assert "s.fql:1:1: SPARQL failed: " in err.splitlines()[0] and "501" in err
+
+
+def test_an_allowed_service_that_never_answers_times_out(tmp_path, capsys, silent_server, monkeypatch):
+    """Oxigraph's SERVICE calls have no time-out of their own: the statement waited forever."""
+    monkeypatch.setenv("FOONQL_TIMEOUT", "0.5")
+    script = _script(tmp_path, "s.fql", f'SPARQL """SELECT * WHERE {{ SERVICE <{silent_server}/x> {{ ?s ?p ?o }} }}""" ;\n')
+    err = _fails_in_one_line(["run", "--allow-service", str(script)], capsys)
+    assert f"SPARQL failed: SERVICE {silent_server}/x did not answer within 0.5 s (set FOONQL_TIMEOUT" in err
 
 
 def test_a_script_starting_with_a_byte_order_mark_runs(tmp_path, capsys):
@@ -115,13 +141,14 @@ def test_a_script_that_is_not_utf8_names_the_byte_offset(tmp_path, capsys, data,
                                         ("bytes.json", b'{"units": \xff}'),
                                         ("surrogate.json", b'{"format": "foon", "units": [{"inputs": '
                                                            b'[{"label": "egg\\udfff"}]}]}')])
-def test_check_and_load_refuse_hostile_json_in_one_line(tmp_path, capsys, name, data):
+def test_check_load_and_normalize_refuse_hostile_json_in_one_line(tmp_path, capsys, name, data):
     path = tmp_path / name
     path.write_bytes(data)
     assert main(["check", str(path)]) == 1
     out = capsys.readouterr().out
     assert out.startswith(f"{name}:") and "Traceback" not in out
     _fails_in_one_line(["load", str(path), "--kb", str(tmp_path / "kb")], capsys)
+    _fails_in_one_line(["normalize", str(path), "-o", str(tmp_path / "normalized")], capsys)  # crashed on egg\udfff
 
 
 @pytest.mark.parametrize("statement", ['KITCHEN k FROM "{name}" ;', 'COSTS c FROM "{name}" ;'])
