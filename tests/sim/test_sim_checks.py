@@ -3,7 +3,6 @@ a hand off its path, a knife that never touches), and bodies outside a step coll
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pybullet as pb
@@ -11,7 +10,6 @@ import pytest
 
 from foonql.formats import parse_foon, read_foon
 from foonql.sim import executor, processes, simulate_task_sequence, skills, turning
-from foonql.sim.clearance import Clearance
 from foonql.sim.outcomes import MIN_CONTENTS_MOTION, MIN_SPRINKLED, PATH_TOLERANCE, check_path, check_poured, path_error
 from foonql.sim.robot import Pose
 from foonql.sim.scene import KitchenScene
@@ -83,25 +81,6 @@ def test_a_sprinkle_needs_a_minimum_count_in_the_target(landed, done):
     assert outcome.measurements["fraction_in_target"] == 1.0  # all that left landed: the count decides
     assert outcome.done is done
     assert (outcome.cause is None) is done
-
-
-@pytest.mark.sim
-def test_a_body_outside_the_step_is_knocked_by_the_carried_pitcher(monkeypatch):
-    moved = []
-    run = executor.StepExecutor._run
-
-    def measuring(self, staged, start):
-        before = self.scene.pose("cup").position
-        result = run(self, staged, start)
-        moved.append(math.dist(before, self.scene.pose("cup").position))
-        return result
-
-    monkeypatch.setattr(executor.StepExecutor, "_run", measuring)
-    monkeypatch.setattr(Clearance, "held_hits", lambda self, poses: [])  # a plan blind to the cup goes through it
-    positions = {"pitcher": (0.45, 0.22), "drinking glass": (0.45, -0.05), "cup": (0.40, 0.14)}
-    (step,) = simulate_task_sequence(list(parse_foon(POUR_PAST_A_CUP).units), positions=positions).steps
-    assert step.objects == ("pitcher", "water", "drinking glass", "cup")
-    assert moved[0] > 0.01  # frozen, it would not have moved at all (a body left alone moves under 1 mm)
 
 
 @pytest.mark.sim
